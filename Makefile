@@ -1,0 +1,58 @@
+# The commands people type. Each target creates the virtual environment (.venv) if it is
+# missing and installs the pinned dependencies (requirements.lock) into it first.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.eme121-installed
+PORT   ?= 8000
+# TeX set for `make pdf` (Debian packages; measured as the smallest that builds the book)
+TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
+                texlive-xetex fonts-freefont-otf lmodern
+
+.PHONY: all book test pdf pdf-deps serve lab bench clean venv
+
+all: book
+
+venv: $(STAMP)
+
+$(STAMP): requirements.lock pyproject.toml
+	@$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "eme121 needs Python 3.11 (set PYTHON=python3.11)"'
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade "pip>=24"
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e .
+	# the notebooks' kernel, inside the venv, so no kernel of another Python is picked up
+	$(BIN)/python -m ipykernel install --sys-prefix --name eme121 --display-name "Python (eme121)" >/dev/null
+	$(BIN)/rerun analytics disable >/dev/null 2>&1 || true
+	touch $(STAMP)
+
+# the site: every notebook executed afresh, warnings are errors
+book: $(STAMP)
+	$(BIN)/python -m eme121.viewer _extra
+	$(BIN)/jupyter-book build . --all -W -n --keep-going
+
+# tests/ and every notebook (nbval), two workers, one notebook per worker
+test: $(STAMP)
+	$(BIN)/python -m pytest -n 2 --dist loadfile
+
+pdf-deps:
+	@command -v xelatex >/dev/null && command -v latexmk >/dev/null || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(TEX_PACKAGES); }
+
+pdf: $(STAMP) pdf-deps
+	rm -rf _build/latex
+	$(BIN)/jupyter-book build . --builder pdflatex --all
+	@ls -l _build/latex/eme121.pdf
+
+serve:
+	@test -d _build/html || { echo "no site yet: run 'make book' first"; exit 1; }
+	$(BIN)/python -m http.server $(PORT) --bind 127.0.0.1 --directory _build/html
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab --ip 127.0.0.1 --no-browser book
+
+bench: $(STAMP)
+	$(BIN)/python bench/bench_lab1.py
+
+clean:
+	rm -rf _build _extra/rerun-viewer _extra/recordings .pytest_cache

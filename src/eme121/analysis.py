@@ -1,0 +1,68 @@
+"""Equilibria, linearization and eigenvalues, energy drift, oscillation periods."""
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import root
+
+from .errors import SimulationError
+from .model import Model
+
+
+def equilibrium(model: Model, guess, params=None, *, tol=1e-12) -> np.ndarray:
+    """A state where every rate vanishes, found from ``guess`` by Newton's method with the
+    model's exact Jacobian."""
+    p = model.param_vector(params)
+    num = model._numerics
+    sol = root(lambda y: num.rhs(0.0, y, p), np.asarray(guess, float),
+               jac=lambda y: num.jac(0.0, y, p), tol=tol)
+    if not sol.success or np.max(np.abs(num.rhs(0.0, sol.x, p))) > 1e-8:
+        raise SimulationError(f"{model.id}: no equilibrium found near {guess}: {sol.message}")
+    return sol.x
+
+
+def linearize(model: Model, y_eq, params=None) -> np.ndarray:
+    """The matrix A of x' = A x about the state ``y_eq`` (the exact symbolic Jacobian)."""
+    return model.jacobian(0.0, y_eq, params)
+
+
+def eigenvalues(model: Model, y_eq, params=None) -> np.ndarray:
+    """Eigenvalues of the linearization, sorted by imaginary part then real part."""
+    lam = np.linalg.eigvals(linearize(model, y_eq, params))
+    return lam[np.lexsort((lam.real, lam.imag))]
+
+
+def natural_frequencies(model: Model, y_eq, params=None) -> np.ndarray:
+    """Undamped natural frequencies (rad/s), from eigenvalue pairs +-i w, ascending."""
+    lam = eigenvalues(model, y_eq, params)
+    return np.sort(lam.imag[lam.imag > 0])
+
+
+def energy_drift(result, scale=None) -> float:
+    """max |E(t) - E(0)| / scale over a run; ``scale`` defaults to max |E(t)|."""
+    e = result.energy()
+    if e is None:
+        raise ValueError(f"{result.model.id} defines no energy")
+    scale = float(np.max(np.abs(e))) if scale is None else float(scale)
+    return float(np.max(np.abs(e - e[0])) / scale)
+
+
+def crossings(t, x, level=None, direction=+1) -> np.ndarray:
+    """Times where ``x`` crosses ``level`` (default: its mean) going up (direction +1) or down
+    (-1), located by linear interpolation between samples."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    level = float(np.mean(x)) if level is None else level
+    d = x - level
+    if direction > 0:
+        idx = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
+    else:
+        idx = np.flatnonzero((d[:-1] > 0) & (d[1:] <= 0))
+    frac = d[idx] / (d[idx] - d[idx + 1])
+    return t[idx] + frac * (t[idx + 1] - t[idx])
+
+
+def oscillation_period(t, x, level=None) -> float:
+    """Mean period between successive upward crossings of ``level`` (default: the mean)."""
+    c = crossings(t, x, level, +1)
+    if c.size < 2:
+        raise ValueError("fewer than two crossings: the signal does not oscillate in this window")
+    return float(np.mean(np.diff(c)))

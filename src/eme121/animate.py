@@ -1,0 +1,81 @@
+"""In-page matplotlib animation and still figures, drawn from a model's geometry."""
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib import animation as mpl_animation
+from matplotlib.patches import Circle as CirclePatch
+
+from .geometry import Circle, Polyline, bounds
+
+
+def frames(result, n_frames):
+    """Times and shapes of ``n_frames`` evenly spaced frames of a run."""
+    times = np.linspace(result.t[0], result.t[-1], n_frames)
+    states = result.at(times)
+    shapes = []
+    for i, ti in enumerate(times):
+        seg_params = result._segment(ti).params
+        shapes.append(result.model.geometry(states[:, i], seg_params))
+    return times, shapes
+
+
+def _draw(ax, shapes, alpha=1.0):
+    artists = []
+    for s in shapes:
+        if isinstance(s, Polyline):
+            (line,) = ax.plot(s.points[:, 0], s.points[:, 1], color=s.color, lw=s.width,
+                              alpha=alpha)
+            artists.append(line)
+        elif isinstance(s, Circle):
+            patch = CirclePatch(s.center, s.radius, color=s.color, alpha=alpha, fill=s.filled)
+            ax.add_patch(patch)
+            artists.append(patch)
+    return artists
+
+
+def _axes(all_shapes, size):
+    fig, ax = plt.subplots(figsize=(size, size))
+    x0, x1, y0, y1 = bounds(all_shapes)
+    half = max(x1 - x0, y1 - y0) / 2
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    return fig, ax
+
+
+def animation(result, *, n_frames=100, fps=20, size=3.0):
+    """A FuncAnimation of the mechanism; show it with ``IPython.display.HTML(a.to_jshtml())``."""
+    times, shapes = frames(result, n_frames)
+    fig, ax = _axes(shapes, size)
+    title = ax.set_title("")
+    artists = []
+
+    def update(i):
+        for a in artists:
+            a.remove()
+        artists.clear()
+        artists.extend(_draw(ax, shapes[i]))
+        title.set_text(f"t = {times[i]:.2f} s")
+        return artists
+
+    anim = mpl_animation.FuncAnimation(fig, update, frames=n_frames, interval=1000 / fps)
+    plt.close(fig)  # the animation, not a stray still, is what the page shows
+    return anim
+
+
+def snapshots(result, *, n=8, size=4.0, trace=None):
+    """A still figure (for print): the mechanism at ``n`` instants, fading from early to late,
+    with the path of the output pair ``trace`` = ("x", "y") if given."""
+    times, shapes = frames(result, n)
+    fig, ax = _axes(shapes, size)
+    if trace is not None:
+        ax.plot(result[trace[0]], result[trace[1]], color="#7f8c8d", lw=0.8, zorder=0)
+    for i, s in enumerate(shapes):
+        _draw(ax, s, alpha=0.25 + 0.75 * (i + 1) / n)
+    ax.set_title(f"{result.model.title}: {n} instants, 0 to {times[-1]:.1f} s")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,1 @@
+"""Data shipped with eme121: the course page the book is built from."""

@@ -1,0 +1,31 @@
+"""The registry of the document's systems, in book order.
+
+``ids()`` lists only the models that exist; the id table of DESIGN.md says which ids later
+chapters will add. A model's symbolic derivation runs on first use and is cached.
+"""
+from __future__ import annotations
+
+from importlib import import_module
+
+from ..errors import UnknownModelError
+from ..model import Model
+
+# id -> module under eme121.models holding MODEL; book order
+_MODULES = {
+    "lab1": "lab1",
+}
+_cache: dict[str, Model] = {}
+
+
+def ids() -> list[str]:
+    return list(_MODULES)
+
+
+def get(model_id: str) -> Model:
+    if model_id not in _MODULES:
+        raise UnknownModelError(
+            f"unknown model id {model_id!r}; valid ids: {', '.join(ids())}"
+        )
+    if model_id not in _cache:
+        _cache[model_id] = import_module(f".{_MODULES[model_id]}", __name__).MODEL
+    return _cache[model_id]

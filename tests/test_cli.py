@@ -1,0 +1,96 @@
+"""The command line: outputs read back, and every user error is one clear line, exit 2."""
+import csv
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from eme121.cli import main
+from eme121.record import read_back
+
+
+def run_cli(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_list_shows_models_with_ranges(capsys):
+    code, out, _ = run_cli(capsys, "list")
+    assert code == 0
+    assert "lab1: Spring pendulum (document 4.1)" in out
+    assert "(0, 10000] Hz" in out and "r0" in out
+
+
+def test_module_entry_point():
+    out = subprocess.run([sys.executable, "-m", "eme121", "list"], capture_output=True, text=True,
+                         check=True, timeout=120).stdout
+    assert out.startswith("lab1:")
+
+
+def test_simulate_csv_reads_back(capsys, tmp_path):
+    out = tmp_path / "run.csv"
+    code, msg, _ = run_cli(capsys, "simulate", "lab1", "--set", "f=1", "--set", "r0=2",
+                           "--set", "theta0=55deg", "--t-end", "3", "--out", str(out))
+    assert code == 0 and "DOP853" in msg
+    rows = list(csv.DictReader(out.open()))
+    assert list(rows[0]) == ["t", "r", "theta", "r_dot", "theta_dot", "tension", "x", "y", "energy"]
+    assert float(rows[0]["r"]) == 2.0 and float(rows[0]["theta"]) == pytest.approx(np.radians(55))
+    assert float(rows[-1]["t"]) == pytest.approx(3.0)
+    e = np.array([float(r["energy"]) for r in rows])
+    assert np.ptp(e) < 1e-7 * abs(e[0])
+
+
+def test_simulate_png(capsys, tmp_path):
+    out = tmp_path / "run.png"
+    code, _, _ = run_cli(capsys, "simulate", "lab1", "--t-end", "2", "--out", str(out))
+    assert code == 0 and out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_record(capsys, tmp_path):
+    out = tmp_path / "lab1.rrd"
+    code, _, _ = run_cli(capsys, "record", "lab1", "--t-end", "2", "-o", str(out))
+    assert code == 0
+    s = read_back(out)
+    assert s.rows["/mechanism/bob"] == 200 and s.time_range == (0.0, 2.0)
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["simulate", "lab9", "--out", "{d}/x.csv"], "unknown model id 'lab9'; valid ids: lab1"),
+    (["simulate", "lab1", "--set", "mass=3", "--out", "{d}/x.csv"], "unknown name 'mass' for model lab1"),
+    (["simulate", "lab1", "--set", "m=-3", "--out", "{d}/x.csv"], "m (mass of the bob) must be in (0, inf) kg"),
+    (["simulate", "lab1", "--set", "r0=0", "--out", "{d}/x.csv"], "r0 (initial length r(0)) must be in (0, inf) m"),
+    (["simulate", "lab1", "--set", "l0=0", "--out", "{d}/x.csv"], "l0 (natural length of the spring) must be in (0, inf) m"),
+    (["simulate", "lab1", "--t-end", "-1", "--out", "{d}/x.csv"], "t_end must be in (0, inf) s"),
+    (["simulate", "lab1", "--out", "{d}/x.txt"], "--out must end in one of .csv, .png"),
+    (["simulate", "lab1", "--out", "{d}/no/such/x.csv"], "folder {d}/no/such does not exist"),
+    (["simulate", "lab1", "--set", "r0=0.2", "--set", "theta0=0", "--set", "r_dot0=-5",
+      "--out", "{d}/x.csv"], "state r = 0.001 at t = "),
+    (["record", "lab1", "-o", "{d}/x.csv"], "-o must name an .rrd file"),
+])
+def test_user_errors_are_one_clear_line(capsys, tmp_path, argv, text):
+    argv = [a.format(d=tmp_path) for a in argv]
+    code, _, err = run_cli(capsys, *argv)
+    assert code == 2
+    assert text.format(d=tmp_path) in err
+    assert "Traceback" not in err and err.count("\n") == 1
+    assert not list(tmp_path.glob("x.*"))  # nothing half-written
+
+
+@pytest.mark.parametrize("bad", ["f", "f=", "=3", "f=fast", "theta0=45degrees"])
+def test_malformed_set_is_an_argparse_error(capsys, bad):
+    with pytest.raises(SystemExit) as exit_:
+        main(["simulate", "lab1", "--set", bad, "--out", "x.csv"])
+    assert exit_.value.code == 2
+    assert "--set" in capsys.readouterr().err
+
+
+def test_existing_output_is_kept_without_force(capsys, tmp_path):
+    out = tmp_path / "run.csv"
+    out.write_text("my data")
+    code, _, err = run_cli(capsys, "simulate", "lab1", "--t-end", "1", "--out", str(out))
+    assert code == 2 and "exists; pass overwrite=True (--force)" in err
+    assert out.read_text() == "my data"
+    code, _, _ = run_cli(capsys, "simulate", "lab1", "--t-end", "1", "--out", str(out), "--force")
+    assert code == 0 and out.read_text().startswith("t,r,theta")

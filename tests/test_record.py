@@ -1,0 +1,70 @@
+"""eme121.record: the .rrd file read back holds the frames, the series and the blueprint."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+from eme121 import models
+from eme121.record import read_back, read_column, record
+from eme121.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def run():
+    return simulate(models.get("lab1"), 4.0, params={"f": 1.0},
+                    initial={"r0": 2.0, "theta0": math.radians(55)}, n_points=401)
+
+
+def test_recording_read_back(run, tmp_path):
+    path = record(run, tmp_path / "lab1.rrd", n_frames=50)
+    s = read_back(path)
+    assert s.application_id == "eme121_lab1" and s.has_blueprint
+    assert s.timelines == frozenset({"time"})
+    assert s.time_range == (0.0, 4.0)
+    for name in ("spring", "pivot", "bob"):
+        assert s.rows[f"/mechanism/{name}"] == 50
+    for name in (*run.model.states, "tension", "energy"):
+        assert s.rows[f"/plots/{name}"] == 401
+
+
+def test_series_and_geometry_values_survive_the_round_trip(run, tmp_path):
+    path = record(run, tmp_path / "lab1.rrd", n_frames=21)
+    t, theta = read_column(path, "/plots/theta", "Scalars:scalars")
+    assert np.allclose(t, run.t, atol=1e-9)
+    assert np.allclose([v[0] for v in theta], run["theta"], atol=1e-12)
+    t, pos = read_column(path, "/mechanism/bob", "Points2D:positions")
+    assert t.size == 21
+    states = run.at(t)
+    x, y = states[0] * np.sin(states[1]), -states[0] * np.cos(states[1])
+    got = np.array([p[0] for p in pos])
+    assert np.allclose(got[:, 0], x, atol=1e-5) and np.allclose(got[:, 1], -y, atol=1e-5)  # y flipped
+
+
+def test_an_existing_file_is_not_overwritten(run, tmp_path):
+    target = tmp_path / "mine.rrd"
+    target.write_text("precious")
+    with pytest.raises(FileExistsError, match="exists; pass overwrite=True"):
+        record(run, target)
+    assert target.read_text() == "precious"
+    record(run, target, overwrite=True, n_frames=5)
+    assert read_back(target).rows["/mechanism/bob"] == 5
+
+
+def test_unwritable_paths_are_clear(run, tmp_path):
+    with pytest.raises(OSError, match="folder .* does not exist"):
+        record(run, tmp_path / "missing" / "x.rrd")
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    os.chmod(locked, 0o500)
+    try:
+        if os.access(locked, os.W_OK):  # root ignores permission bits: use a path under a file
+            target = tmp_path / "afile"
+            target.write_text("")
+            with pytest.raises(OSError, match="does not exist"):
+                record(run, target / "x.rrd")
+        else:
+            with pytest.raises(OSError, match="is not writable"):
+                record(run, locked / "x.rrd")
+    finally:
+        os.chmod(locked, 0o700)
