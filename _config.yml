@@ -27,6 +27,8 @@ html:
   home_page_in_navbar: true
 
 sphinx:
+  # MathJax served from the site itself (the default loads it from a CDN: no math offline)
+  extra_extensions: ["sphinx-mathjax-offline"]
   config:
     # big assets (the rerun web viewer, the recordings) are copied as they are
     html_extra_path: ["_extra"]

@@ -92,7 +92,10 @@ def blueprint(model, result, visual_bounds):
             rrb.Grid(*plots),
             column_shares=[3, 2],
         ),
-        collapse_panels=True,
+        # the timeline stays open so the reader can scrub; the side panels make room for the views
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="expanded"),
     )
 
 
