@@ -35,6 +35,8 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
+    # Markdown outputs (the errata report) are parsed as MyST, so their $math$ renders
+    nb_render_markdown_format: myst
     html_show_copyright: false
     latex_elements:
       papersize: a4paper

@@ -2,7 +2,8 @@
 
 Usage: .venv/bin/python tools/refresh_notebooks.py book/04-labs/01-spring-pendulum.ipynb ...
 
-Cells whose source contains ``# NBVAL_CHECK_OUTPUT`` keep their (text) outputs, so that
+Cells tagged ``nbval-check-output`` (or whose source has ``# NBVAL_CHECK_OUTPUT``) keep their
+(text) outputs, so that
 ``pytest --nbval-lax`` compares them on every run; every other output (figures, animations,
 widgets) is dropped, so notebooks are committed small.
 """
@@ -13,6 +14,7 @@ import nbformat
 from nbclient import NotebookClient
 
 KEEP = "# NBVAL_CHECK_OUTPUT"
+KEEP_TAG = "nbval-check-output"
 TEXT_TYPES = ("text/plain", "text/latex")
 
 
@@ -28,7 +30,7 @@ def refresh(path: Path):
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
-        if KEEP in cell.source:  # nbval wants the execution count of a cell it compares
+        if KEEP_TAG in cell.metadata.get("tags", []) or KEEP in cell.source:  # nbval wants the execution count of a cell it compares
             for out in cell.outputs:
                 if out.get("output_type") in ("execute_result", "display_data"):
                     out["data"] = {k: v for k, v in out["data"].items() if k in TEXT_TYPES}

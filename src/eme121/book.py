@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from IPython.display import HTML
 
 RECORDINGS = "recordings"
 
@@ -30,8 +29,43 @@ def publish_recording(result, name, *, n_frames=200) -> Path:
     return record(result, folder / f"{name}.rrd", n_frames=n_frames, overwrite=True)
 
 
-def viewer(name, *, height=560) -> HTML:
+def viewer(name, *, height=560) -> "WebOnly":
     """The embedded rerun web viewer playing ``recordings/<name>.rrd``, with a download link."""
     from .viewer import iframe_html
 
-    return HTML(iframe_html(f"{RECORDINGS}/{name}.rrd", height=height))
+    return WebOnly(iframe_html(f"{RECORDINGS}/{name}.rrd", height=height),
+                   f"The web edition plays the rerun recording {name}.rrd here, in the embedded "
+                   f"viewer; see the chapter on replaying recordings.")
+
+
+class WebOnly:
+    """Rich HTML for the website, a short note in the PDF (and in plain-text views), so the PDF
+    never shows ``<IPython.core.display.HTML object>``."""
+
+    def __init__(self, html: str, note: str):
+        self.html, self.note = html, note
+
+    def _repr_html_(self):
+        return self.html
+
+    def _repr_markdown_(self):
+        return f"*{self.note}*"
+
+    def __repr__(self):
+        return self.note
+
+
+def animation_html(anim, note="An animation plays here in the web edition; the still figure below shows the motion.") -> WebOnly:
+    return WebOnly(anim.to_jshtml(default_mode="loop"), note)
+
+
+def recording_links(names, label="Recordings") -> WebOnly:
+    """Download links to ``recordings/<name>.rrd`` from any page, resolved at the site root the
+    way the viewer snippet does (``data-content_root``)."""
+    links = " ".join(
+        f'<a class="eme121-rrd" data-rrd="{RECORDINGS}/{n}.rrd" href="#" download>{n}.rrd</a>'
+        for n in names)
+    script = ("<script>document.querySelectorAll('a.eme121-rrd').forEach(a => a.href = "
+              "(document.documentElement.getAttribute('data-content_root') || './') + a.dataset.rrd);</script>")
+    return WebOnly(f"<p>{label} (download, then open in the rerun viewer): {links}</p>{script}",
+                   f"{label}: " + ", ".join(f"{n}.rrd" for n in names) + " (web edition).")

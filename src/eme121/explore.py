@@ -53,7 +53,11 @@ def explorer(model, pairs, *, t_end=10.0, degrees=("theta0", "theta_dot0")):
     labels = [w.HBox([b, w.Label(unit)]) for b, _, unit in boxes.values()]
     panel = w.VBox([w.GridBox(labels + [t_box, solver], layout=w.Layout(
         grid_template_columns="repeat(3, 300px)")), run, out])
-    display(panel)
+    bundle = panel._repr_mimebundle_()
+    # a widget has no meaning in print or plain text: say what it is instead of its repr
+    bundle["text/plain"] = "Interactive explorer (run the notebook to use it)."
+    bundle["text/markdown"] = "*Interactive explorer: run this notebook in Jupyter to use it.*"
+    display(bundle, raw=True)
     # The first plot goes to the cell's own output, not into the Output widget: it then shows in
     # the static page, and an executor with no front end never waits on the widget's messages.
     run_and_plot()
