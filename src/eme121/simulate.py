@@ -194,7 +194,7 @@ def simulate(
             raise ParameterError(f"{name} must be in (0, 1), got {tol!r}")
 
     pending = list(switches)
-    segments, ts, ys = [], [], []
+    segments = []
     event_times = {e.name: [] for e in events}
     event_times.update({s.event.name: [] for s in pending})
     t0, y_now = 0.0, y_start

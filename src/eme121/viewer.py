@@ -27,7 +27,6 @@ import tempfile
 import time
 import urllib.error
 import urllib.request
-from contextlib import closing
 from importlib.metadata import version
 from pathlib import Path
 
