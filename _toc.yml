@@ -5,6 +5,13 @@ parts:
   - caption: Introduction (document chapter 1)
     chapters:
       - file: book/01-introduction/01-course
+      - file: book/01-introduction/02-vector-rate
+  - caption: Exams (document chapter 2)
+    chapters:
+      - file: book/02-exams/01-midterm-p1
+      - file: book/02-exams/02-midterm-p2
+      - file: book/02-exams/03-final-p1
+      - file: book/02-exams/04-final-p3
   - caption: Labs (document chapter 4)
     chapters:
       - file: book/04-labs/01-spring-pendulum

@@ -26,7 +26,7 @@ def test_list_shows_models_with_ranges(capsys):
 def test_module_entry_point():
     out = subprocess.run([sys.executable, "-m", "eme121", "list"], capture_output=True, text=True,
                          check=True, timeout=120).stdout
-    assert out.startswith("lab1:")
+    assert out.startswith("midterm_p1:") and "\nlab1: Spring pendulum" in out
 
 
 def test_simulate_csv_reads_back(capsys, tmp_path):
@@ -57,7 +57,7 @@ def test_record(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, text", [
-    (["simulate", "lab9", "--out", "{d}/x.csv"], "unknown model id 'lab9'; valid ids: lab1"),
+    (["simulate", "lab9", "--out", "{d}/x.csv"], "unknown model id 'lab9'; valid ids: midterm_p1, midterm_p2, final_p1, final_p3, lab1"),
     (["simulate", "lab1", "--set", "mass=3", "--out", "{d}/x.csv"], "unknown name 'mass' for model lab1"),
     (["simulate", "lab1", "--set", "m=-3", "--out", "{d}/x.csv"], "m (mass of the bob) must be in (0, inf) kg"),
     (["simulate", "lab1", "--set", "r0=0", "--out", "{d}/x.csv"], "r0 (initial length r(0)) must be in (0, inf) m"),

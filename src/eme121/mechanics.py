@@ -126,12 +126,28 @@ class EquationsOfMotion:
         return [to_plain(e, self.q) for e in self.equations]
 
 
-def lagrange(lagrangian, q, *, forcelist=None, frame=None):
+def lagrange(lagrangian, q, *, forcelist=None, frame=None, nonholonomic=(), multipliers=None):
     """Lagrange's equations from ``LagrangesMethod``; generalized forces enter via ``forcelist``
-    (a list of (point or frame, vector) pairs) resolved in the inertial ``frame``."""
-    lm = me.LagrangesMethod(lagrangian, list(q), forcelist=forcelist, frame=frame)
-    eqs = lm.form_lagranges_equations()
-    return EquationsOfMotion("Lagrange", tuple(q), tuple(sp.expand(e) for e in eqs))
+    (a list of (point or frame, vector) pairs) resolved in the inertial ``frame``.
+
+    ``nonholonomic`` constraints (expressions in q, q' equal to zero, e.g. no side slip) add one
+    Lagrange multiplier each; the multipliers are solved with the accelerations as unknowns, from
+    Lagrange's equations plus the constraints differentiated once in time. ``multipliers`` names
+    them (default: sympy's lam1, lam2, ...)."""
+    lm = me.LagrangesMethod(lagrangian, list(q), forcelist=forcelist, frame=frame,
+                            nonhol_coneqs=list(nonholonomic) or None)
+    eqs = list(lm.form_lagranges_equations())
+    lams = list(lm.lam_vec) if nonholonomic else []
+    # multipliers become plain symbols (sympy makes them functions of t): they are unknowns
+    names = multipliers or [sp.Symbol(lam.func.__name__) for lam in lams]
+    if len(names) != len(lams):
+        raise ValueError(f"{len(lams)} constraints but {len(names)} multiplier names")
+    rename = dict(zip(lams, names))
+    eqs = [e.xreplace(rename) for e in eqs]
+    lams = list(names)
+    eqs += [sp.expand(sp.diff(c, t)) for c in nonholonomic]
+    return EquationsOfMotion("Lagrange", tuple(q), tuple(sp.expand(e) for e in eqs),
+                             reactions=tuple(lams))
 
 
 # --- two derivations, one motion ---------------------------------------------------------------

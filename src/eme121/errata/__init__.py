@@ -87,14 +87,17 @@ def symbols(model_id: str) -> dict:
 
 
 def derived(model_id: str, quantity: str):
-    """The derivation's value of ``quantity``: a state's rate (quantity = the state's name), an
-    acceleration ``q_ddot``, an output, or a reaction force."""
+    """The derivation's value of ``quantity``: a state's rate (quantity = the state's name, or
+    ``<state>_dot`` where that is not itself a state), an acceleration ``q_ddot``, an output, or
+    a reaction force."""
     d = models.get(model_id).derivation
     names = d.first_order.names
     if quantity in names:
         return d.first_order.rhs[names.index(quantity)]
     if quantity.endswith("_ddot"):
         return d.first_order.rhs[names.index(quantity[: -len("_ddot")] + "_dot")]
+    if quantity.endswith("_dot") and quantity[: -len("_dot")] in names:  # q_dot, q not a speed
+        return d.first_order.rhs[names.index(quantity[: -len("_dot")])]
     if quantity in d.outputs:
         return d.outputs[quantity]
     for r, expr in d.newton.reaction_forces.items():
@@ -115,24 +118,50 @@ def check(entry: Entry) -> Check:
     syms = symbols(entry.model)
     target = derived(entry.model, entry.quantity)
     printed = _solve(entry.build(syms), entry.quantity)
-    diff = sp.simplify(printed - target)
-    num = max_numeric_difference([printed], [target], ranges=entry.ranges or _RANGES)
+    ranges = entry.ranges or _RANGES
+    # numbers first (cheap): they decide "differs"; symbolic work then proves "equal" or shows
+    # the difference in a readable form, without a full simplify of large expressions
+    num = max_numeric_difference([printed], [target], ranges=ranges)
+    diff = symbolic_difference(printed, target, differs=num > 1e-9)
     corr = None
     if entry.correct is not None:
         c = _solve(entry.correct(syms), entry.quantity)
-        corr = sp.simplify(c - target) == 0 and max_numeric_difference(
-            [c], [target], ranges=entry.ranges or _RANGES) < 1e-9
+        corr = (max_numeric_difference([c], [target], ranges=ranges) < 1e-9
+                and symbolic_difference(c, target, differs=False) == 0)
     return Check(entry, printed_matches=(diff == 0 and num < 1e-9), correction_matches=corr,
                  symbolic_difference=diff, numeric_difference=num)
 
 
+def symbolic_difference(a, b, *, differs: bool):
+    """``a - b`` reduced: to 0 when it is zero (tried with cheap normal forms before a full
+    simplify), else to a short readable form. ``differs`` (from the numbers) skips the proof."""
+    d = sp.sympify(a) - sp.sympify(b)
+    if differs:
+        d = sp.cancel(sp.together(d))
+        return sp.simplify(d) if sp.count_ops(d) < 60 else d
+    attempts = (sp.cancel, sp.simplify)
+    for attempt in attempts:
+        reduced = attempt(d)
+        if reduced == 0:
+            return sp.Integer(0)
+    return reduced
+
+
 def _solve(expr, quantity):
-    if isinstance(expr, sp.Equality):
-        sol = sp.solve(expr, sp.Symbol(quantity))
-        if len(sol) != 1:
-            raise ValueError(f"cannot solve the transcription for {quantity}: {sol}")
-        return sol[0]
-    return expr
+    """A transcribed ``Eq`` solved for the symbol named ``quantity``: directly when the equation
+    is linear in it (equations of motion are linear in accelerations and reactions), else by
+    ``sp.solve``."""
+    if not isinstance(expr, sp.Equality):
+        return expr
+    x = sp.Symbol(quantity)
+    residual = expr.lhs - expr.rhs
+    slope = sp.diff(residual, x)
+    if x not in slope.free_symbols:
+        return -residual.subs(x, 0) / slope
+    sol = sp.solve(expr, x)
+    if len(sol) != 1:
+        raise ValueError(f"cannot solve the transcription for {quantity}: {sol}")
+    return sol[0]
 
 
 _RANGES = {"theta": (-math.pi, math.pi), "r_dot": (-3, 3), "theta_dot": (-3, 3)}
@@ -141,7 +170,7 @@ _RANGES = {"theta": (-math.pi, math.pi), "r_dot": (-3, 3), "theta_dot": (-3, 3)}
 # --- the entries -------------------------------------------------------------------------------
 
 # one module of entries per model, in book order; each defines ENTRIES (a list of Entry)
-_MODULES = ("lab1",)
+_MODULES = ("vector_rate", "midterm_p1", "midterm_p2", "final_p1", "final_p3", "lab1")
 
 
 def entries(model_id: str | None = None) -> list[Entry]:
@@ -185,12 +214,20 @@ def report(model_id: str | None = None, checks: list[Check] | None = None) -> st
         how = "equals the derivation" if e.kind == "equation" else (c.details or "verified")
         if not c.confirmed:
             how = "**DIFFERS**"
-        lines.append(f"| {e.where} | {_show(e.printed, e)} | {how} |")
+        lines.append(f"| {e.where} | {_table_cell(_show(e.printed, e))} | {how} |")
     return "\n".join(lines) + "\n"
 
 
+def _table_cell(text):
+    """A pipe would end a Markdown table cell: \\vert in math, an HTML entity in code."""
+    if text.startswith("$"):
+        return text.replace("\\right|", "\\right\\vert ").replace("\\left|", "\\left\\vert ").replace("|", "\\vert ")
+    return text.replace("|", "&#124;")
+
+
 def _show(text, entry):
-    if (entry.notation or ("latex" if entry.kind == "equation" else "code")) == "code":
+    notation = entry.notation or ("latex" if entry.kind == "equation" else "code")
+    if notation == "code" or "$" in text:  # text that carries its own $...$ is shown as quoted
         return f"`{text}`"
     body = text.replace("&", "")
     for tail in (r"\end{pmatrix} \quad (3)", r"\quad (1)", r"\\ x_4 \\"):

@@ -12,6 +12,10 @@ from ..model import Model
 
 # id -> module under eme121.models holding MODEL; book order
 _MODULES = {
+    "midterm_p1": "midterm_p1",
+    "midterm_p2": "midterm_p2",
+    "final_p1": "final_p1",
+    "final_p3": "final_p3",
     "lab1": "lab1",
 }
 _cache: dict[str, Model] = {}

@@ -1,0 +1,128 @@
+"""Midterm problem 1: cart on a semicircular guide with a pendulum (document 2.1.1-2.1.3, 2.2)."""
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from eme121 import analysis, errata, models
+from eme121.errors import ParameterError
+from eme121.models.midterm_p1 import leaves_guide
+from eme121.simulate import simulate
+
+ID = "midterm_p1"
+
+
+@pytest.fixture(scope="module")
+def model():
+    return models.get(ID)
+
+
+@pytest.fixture(scope="module")
+def checks(model):
+    return {e.id: errata.check(e) for e in errata.entries(ID)}
+
+
+def test_newton_and_lagrange_agree(model):
+    a = model.derivation.agreement
+    assert a.symbolic and a.max_abs_difference < 1e-9 and a.holds
+
+
+def test_four_equations_four_unknowns(model):
+    d = model.derivation
+    assert len(d.newton.equations) == 4
+    assert [str(r) for r in d.newton.reactions] == ["T", "N"]
+    assert model.states == ("theta", "phi", "theta_dot", "phi_dot")
+
+
+def test_compact_forms_equal_newton_solution(model):
+    d = model.derivation
+    sol = d.newton.solution
+    assert sp.simplify(d.first_order.rhs[2] - sol[sp.Symbol("theta_ddot")]) == 0
+    assert sp.simplify(d.first_order.rhs[3] - sol[sp.Symbol("phi_ddot")]) == 0
+    assert sp.simplify(d.outputs["N"] - sol[sp.Symbol("N")]) == 0
+
+
+def test_upright_at_rest_on_top_by_hand(model):
+    # theta = phi = 0, at rest: an (unstable) equilibrium; the rod carries the pendulum's
+    # weight in compression, the guide carries both weights
+    p = model.params
+    y = np.zeros(4)
+    assert np.allclose(model.rhs(0.0, y), 0.0, atol=1e-12)
+    out = model.outputs(0.0, y)
+    assert out["T"] == pytest.approx(p["m"] * p["g"], rel=1e-12)
+    assert out["N"] == pytest.approx((p["m"] + p["m_c"]) * p["g"], rel=1e-12)
+
+
+def test_reactions_on_top_while_moving_by_hand(model):
+    # theta = phi = 0 with rates: radial balance of cart + pendulum by hand,
+    # N - (m_c + m) g = -m_c R w^2 - m (R w^2 + L (w + v)^2)
+    p = model.params
+    w, v = 1.3, -0.4
+    y = np.array([0.0, 0.0, w, v])
+    n_hand = ((p["m_c"] + p["m"]) * (p["g"] - p["R"] * w ** 2) - p["m"] * p["L"] * (w + v) ** 2)
+    t_hand = p["m"] * (p["g"] - p["R"] * w ** 2 - p["L"] * (w + v) ** 2)
+    out = model.outputs(0.0, y)
+    assert out["N"] == pytest.approx(n_hand, rel=1e-12)
+    assert out["T"] == pytest.approx(t_hand, rel=1e-12)
+
+
+def test_energy_constant_to_lift_off(model):
+    run = simulate(model, 5.0, events=[leaves_guide(model)])
+    assert run.status == "event:leaves guide"
+    assert analysis.energy_drift(run) < 1e-8
+
+
+def test_event_where_n_is_zero(model):
+    run = simulate(model, 5.0, events=[leaves_guide(model)])
+    t_off = run.events["leaves guide"][-1]
+    assert run.t_end == pytest.approx(t_off)
+    y = run.at(t_off)[:, 0]
+    assert abs(model.outputs(t_off, y)["N"]) < 1e-8
+    assert np.all(run["N"][:-1] > 0)
+    assert t_off == pytest.approx(0.6791, abs=2e-3)
+    assert math.degrees(y[0]) == pytest.approx(54.70, abs=0.05)
+
+
+def test_light_pendulum_leaves_where_a_particle_does(model):
+    # m -> 0: a particle sliding from rest at theta0 leaves where cos(theta) = 2/3 cos(theta0)
+    theta0 = math.radians(5.0)
+    run = simulate(model, 5.0, params={"m": 1e-9}, initial={"theta0": theta0},
+                   events=[leaves_guide(model)])
+    y = run.at(run.events["leaves guide"][-1])[:, 0]
+    assert y[0] == pytest.approx(math.acos(2.0 / 3.0 * math.cos(theta0)), abs=1e-6)
+
+
+def test_every_entry_confirmed_and_verbatim(checks):
+    text = errata.document_text()
+    assert len(checks) >= 30
+    for eid, c in checks.items():
+        assert c.entry.printed in text, eid
+        assert c.confirmed, eid
+
+
+def test_errata_differ_and_corrections_agree(checks):
+    bad = [c for c in checks.values() if c.entry.status == "erratum"]
+    assert {c.entry.id for c in bad} >= {
+        "midterm_p1-eq2-phi", "midterm_p1-mma-phi", "midterm_p1-key-1", "midterm_p1-key-3",
+        "midterm_p1-key-4", "midterm_p1-key-theta", "midterm_p1-key-phi",
+        "midterm_p1-accel-sum"}
+    for c in bad:
+        assert not c.printed_matches, c.entry.id
+        assert c.correction_matches, c.entry.id
+        if c.entry.kind == "equation":
+            assert c.symbolic_difference != 0 and c.numeric_difference > 1e-3, c.entry.id
+
+
+@pytest.mark.parametrize("name,value,fragment", [
+    ("m_c", 0.0, "m_c"), ("m", -1.0, "m "), ("R", -0.5, "R"), ("L", 0.0, "L"),
+    ("g", -9.81, "g"),
+])
+def test_bad_parameters(model, name, value, fragment):
+    with pytest.raises(ParameterError, match=name):
+        model.validate({name: value})
+
+
+def test_start_off_the_guide_rejected(model):
+    with pytest.raises(ParameterError, match="theta"):
+        simulate(model, 1.0, initial={"theta0": 2.0})
