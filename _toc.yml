@@ -12,6 +12,7 @@ parts:
       - file: book/02-exams/02-midterm-p2
       - file: book/02-exams/03-final-p1
       - file: book/02-exams/04-final-p3
+      - file: book/02-exams/05-final-p4
   - caption: Labs (document chapter 4)
     chapters:
       - file: book/04-labs/01-spring-pendulum

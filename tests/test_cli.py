@@ -57,7 +57,7 @@ def test_record(capsys, tmp_path):
 
 
 @pytest.mark.parametrize("argv, text", [
-    (["simulate", "lab9", "--out", "{d}/x.csv"], "unknown model id 'lab9'; valid ids: midterm_p1, midterm_p2, final_p1, final_p3, lab1"),
+    (["simulate", "lab9", "--out", "{d}/x.csv"], "unknown model id 'lab9'; valid ids: midterm_p1, midterm_p2, final_p1, final_p3, final_p4, lab1"),
     (["simulate", "lab1", "--set", "mass=3", "--out", "{d}/x.csv"], "unknown name 'mass' for model lab1"),
     (["simulate", "lab1", "--set", "m=-3", "--out", "{d}/x.csv"], "m (mass of the bob) must be in (0, inf) kg"),
     (["simulate", "lab1", "--set", "r0=0", "--out", "{d}/x.csv"], "r0 (initial length r(0)) must be in (0, inf) m"),

@@ -15,7 +15,7 @@ lab1 = models.get("lab1")
 
 def test_registry_lists_ids_in_book_order_and_rejects_unknown():
     ids = models.ids()
-    assert ids == sorted(ids, key=["midterm_p1", "midterm_p2", "final_p1", "final_p3", "lab1"].index)
+    assert ids == sorted(ids, key=["midterm_p1", "midterm_p2", "final_p1", "final_p3", "final_p4", "lab1"].index)
     assert models.get("lab1") is lab1
     for model_id in ids:  # every registered id imports and keeps its id
         assert models.get(model_id).id == model_id

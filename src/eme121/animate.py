@@ -6,7 +6,7 @@ import numpy as np
 from matplotlib import animation as mpl_animation
 from matplotlib.patches import Circle as CirclePatch
 
-from .geometry import Circle, Polyline, bounds
+from .geometry import Circle, Polyline, bounds, is_3d, project
 
 
 def frames(result, n_frames):
@@ -18,6 +18,22 @@ def frames(result, n_frames):
         seg_params = result._segment(ti).params
         shapes.append(result.model.geometry(states[:, i], seg_params))
     return times, shapes
+
+
+def _frames2d(result, n_frames):
+    """:func:`frames`, with a 3D mechanism projected on a fixed oblique view (the in-page
+    animation and the stills are 2D figures; the rerun recording keeps the 3D shapes)."""
+    times, shapes = frames(result, n_frames)
+    if is_3d(shapes):
+        shapes = [project(s) for s in shapes]
+    return times, shapes
+
+
+def _label_projection(ax, result):
+    """A 3D mechanism is shown in an oblique view: its picture axes are not x and y."""
+    if is_3d(result.model.geometry(result.at(result.t[:1])[:, 0], result.params)):
+        ax.set_xlabel("oblique view, picture plane (m)")
+        ax.set_ylabel("")
 
 
 def _draw(ax, shapes, alpha=1.0):
@@ -49,8 +65,9 @@ def _axes(all_shapes, size):
 
 def animation(result, *, n_frames=100, fps=20, size=3.0):
     """A FuncAnimation of the mechanism; show it with ``IPython.display.HTML(a.to_jshtml())``."""
-    times, shapes = frames(result, n_frames)
+    times, shapes = _frames2d(result, n_frames)
     fig, ax = _axes(shapes, size)
+    _label_projection(ax, result)
     title = ax.set_title("")
     artists = []
 
@@ -70,8 +87,9 @@ def animation(result, *, n_frames=100, fps=20, size=3.0):
 def snapshots(result, *, n=8, size=4.0, trace=None):
     """A still figure (for print): the mechanism at ``n`` instants, fading from early to late,
     with the path of the output pair ``trace`` = ("x", "y") if given."""
-    times, shapes = frames(result, n)
+    times, shapes = _frames2d(result, n)
     fig, ax = _axes(shapes, size)
+    _label_projection(ax, result)
     if trace is not None:
         ax.plot(result[trace[0]], result[trace[1]], color="#7f8c8d", lw=0.8, zorder=0)
     for i, s in enumerate(shapes):

@@ -16,7 +16,7 @@ import rerun.blueprint as rrb
 from matplotlib.colors import to_rgb
 
 from .animate import frames
-from .geometry import Circle, Polyline, bounds
+from .geometry import Circle, Polyline, Polyline3D, bounds, bounds3d, is_3d
 
 TIMELINE = "time"
 
@@ -46,6 +46,8 @@ def record(result, path, *, n_frames=200, overwrite=False, app_id=None):
     rec.set_log_time_enabled(False)
     rec.set_log_tick_enabled(False)
     times, shapes = frames(result, n_frames)
+    if is_3d(shapes):
+        return _record3d(rec, result, path, times, shapes)
     x0, x1, y0, y1 = bounds(shapes)
     rec.save(str(path), default_blueprint=blueprint(model, result, (x0, x1, -y1, -y0)))
 
@@ -66,6 +68,49 @@ def record(result, path, *, n_frames=200, overwrite=False, app_id=None):
                          columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
     rec.disconnect()  # flushes and writes the footer
     return path
+
+
+def _record3d(rec, result, path, times, shapes):
+    """The 3D path of :func:`record`: each :class:`Polyline3D` as ``LineStrips3D`` under
+    ``mechanism/<name>``, its first point as ``Points3D`` under ``mechanism/<name>/start``
+    (positions to read back), and a ``Spatial3DView`` in the blueprint."""
+    lo, hi = bounds3d(shapes)
+    scale = float(np.max(hi - lo))
+    rec.save(str(path), default_blueprint=blueprint3d(result.model, result))
+    for ti, frame in zip(times, shapes):
+        rec.set_time(TIMELINE, duration=float(ti))
+        for s in frame:
+            if not isinstance(s, Polyline3D):
+                continue
+            entity = f"mechanism/{s.name}"
+            pts = np.asarray(s.points, float)
+            rec.log(entity, rr.LineStrips3D([pts], colors=[_rgb(s.color)],
+                                            radii=[0.003 * scale * s.width / 1.5]))
+    _log_series(rec, result)
+    rec.disconnect()
+    return path
+
+
+def _log_series(rec, result):
+    index = [rr.TimeColumn(TIMELINE, duration=result.t)]
+    for name, values in series_of(result).items():
+        rec.send_columns(f"plots/{name}", indexes=index,
+                         columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
+
+
+def blueprint3d(model, result):
+    names = list(series_of(result))
+    plots = [rrb.TimeSeriesView(origin=f"plots/{n}", name=n) for n in names]
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(origin="mechanism", name=model.title),
+            rrb.Grid(*plots),
+            column_shares=[3, 2],
+        ),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="expanded"),
+    )
 
 
 def _rgb(color):

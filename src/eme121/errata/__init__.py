@@ -170,7 +170,7 @@ _RANGES = {"theta": (-math.pi, math.pi), "r_dot": (-3, 3), "theta_dot": (-3, 3)}
 # --- the entries -------------------------------------------------------------------------------
 
 # one module of entries per model, in book order; each defines ENTRIES (a list of Entry)
-_MODULES = ("vector_rate", "midterm_p1", "midterm_p2", "final_p1", "final_p3", "lab1")
+_MODULES = ("vector_rate", "midterm_p1", "midterm_p2", "final_p1", "final_p3", "final_p4", "lab1")
 
 
 def entries(model_id: str | None = None) -> list[Entry]:

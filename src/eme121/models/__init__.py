@@ -16,6 +16,7 @@ _MODULES = {
     "midterm_p2": "midterm_p2",
     "final_p1": "final_p1",
     "final_p3": "final_p3",
+    "final_p4": "final_p4",
     "lab1": "lab1",
 }
 _cache: dict[str, Model] = {}
