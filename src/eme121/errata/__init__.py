@@ -16,6 +16,7 @@ in ``_MODULES`` below. The errata page of the book is :func:`report`.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import import_module, resources
@@ -226,10 +227,26 @@ def _table_cell(text):
 
 
 def _show(text, entry):
+    """Printed text for the page: math where it is a self-contained formula, else quoted code
+    (a verbatim fragment may hold half an environment, which would break the PDF's LaTeX)."""
     notation = entry.notation or ("latex" if entry.kind == "equation" else "code")
     if notation == "code" or "$" in text:  # text that carries its own $...$ is shown as quoted
         return f"`{text}`"
     body = text.replace("&", "")
-    for tail in (r"\end{pmatrix} \quad (3)", r"\quad (1)", r"\\ x_4 \\"):
-        body = body.replace(tail, "")
-    return f"${body.strip()}$"
+    for env in ("aligned", "split", "gathered"):
+        body = body.replace(f"\\begin{{{env}}}", "").replace(f"\\end{{{env}}}", "")
+    body = re.sub(r"\\quad\s*\(\d+\)", "", body)
+    body = body.strip()
+    while body.endswith("\\\\"):
+        body = body[:-2].rstrip()
+    begins = re.findall(r"\\begin\{(\w+\*?)\}", body)
+    ends = re.findall(r"\\end\{(\w+\*?)\}", body)
+    if sorted(begins) != sorted(ends):
+        # a row cut out of a matrix: drop the stray matrix delimiters if one row remains
+        row = re.sub(r"\\(begin|end)\{[pbvBV]?matrix\}", "", body).strip()
+        if "\\\\" in row or re.search(r"\\(begin|end)\{", row):
+            return f"`{text}`"
+        body = row
+    if body.count("{") != body.count("}") or ("\\\\" in body and "\\begin{" not in body):
+        return f"`{text}`"  # unbalanced, or line breaks outside an environment (inline math)
+    return f"${body}$"
