@@ -1,5 +1,4 @@
 """final_p3, the shopping cart: derivations agree, constraints hold, the eigenvalue's sign."""
-import math
 
 import numpy as np
 import pytest

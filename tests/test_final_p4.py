@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from eme121 import errata, models
+from eme121 import errata
 from eme121.errors import ParameterError
 from eme121.models.final_p4 import MODEL
 from eme121.simulate import simulate

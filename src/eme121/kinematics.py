@@ -17,32 +17,25 @@ states (all below 1e-9).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import sympy as sp
 from sympy.physics import mechanics as me
 
-from .mechanics import max_numeric_difference, to_plain
+from .mechanics import Agreement, max_numeric_difference, to_plain
 
 t = me.dynamicsymbols._t
 
 
-@dataclass(frozen=True)
-class Proof:
-    """``lhs - rhs``, component by component in ``frame``: simplified and at random states."""
+class Proof(Agreement):
+    """``lhs - rhs``, component by component in ``frame``: simplified and at random states.
+    An :class:`~eme121.mechanics.Agreement` (same fields and ``symbolic``/``holds``) whose one
+    name says what was proved."""
 
-    what: str
-    differences: tuple
-    samples: int
-    max_abs_difference: float
-
-    @property
-    def symbolic(self) -> bool:
-        return all(d == 0 for d in self.differences)
+    def __init__(self, what, differences, samples, max_abs_difference):
+        super().__init__((what,), tuple(differences), samples, max_abs_difference)
 
     @property
-    def holds(self) -> bool:
-        return self.symbolic and self.max_abs_difference < 1e-9
+    def what(self) -> str:
+        return self.names[0]
 
     def __str__(self):
         return (f"{self.what}: differences {self.differences}, largest at {self.samples} random "

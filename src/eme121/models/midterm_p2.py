@@ -140,7 +140,7 @@ def derive() -> Derivation:
     tau0, t_off = sp.symbols("tau0 t_off", real=True)
     # slot force, ground normal force, friction (plain symbols: the errata solve for them by name)
     T, Nf, F_f = sp.symbols("T N F_f")
-    td, xd = theta.diff(), x.diff()
+    xd = x.diff()
 
     N = me.ReferenceFrame("N")
     B = N.orientnew("B", "Axis", (-theta, N.z))  # clockwise theta: rolling to the right
