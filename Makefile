@@ -9,7 +9,7 @@ PORT   ?= 8000
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
                 texlive-xetex fonts-freefont-otf lmodern
 
-.PHONY: all book executed test lint pdf pdf-deps serve lab bench clean venv
+.PHONY: all book executed test lint pdf pdf-deps check-site browser-deps serve lab bench clean venv
 
 all: book
 
@@ -30,6 +30,8 @@ $(STAMP): requirements.lock pyproject.toml
 book: $(STAMP) executed
 	$(BIN)/python -m eme121.viewer _extra
 	$(BIN)/jupyter-book build . --all -W -n --keep-going
+	@# the PDF is served beside the site once built (make pdf copies it too)
+	test ! -f _build/latex/eme121.pdf || cp _build/latex/eme121.pdf _build/html/eme121.pdf
 
 # every notebook executed once (in parallel, one per core) for this package source; both
 # builds read the results; the time of each is in _build/execution-times.txt
@@ -51,7 +53,19 @@ pdf-deps:
 pdf: $(STAMP) pdf-deps executed
 	rm -rf _build/latex
 	$(BIN)/jupyter-book build . --builder pdflatex --all
-	@ls -l _build/latex/eme121.pdf
+	@# fails on missing content; reports overfull boxes (see tools/check_pdf.py)
+	$(BIN)/python tools/check_pdf.py _build/latex
+	test ! -d _build/html || cp _build/latex/eme121.pdf _build/html/eme121.pdf
+
+# Debian's chromium and its driver, for the real-browser check of the site
+browser-deps:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium chromium-driver; }
+
+# the built site in a real (headless) browser, served on 127.0.0.1: see tools/check_site.py
+check-site: $(STAMP) browser-deps
+	@test -d _build/html || { echo "no site yet: run 'make book' (and 'make pdf') first"; exit 1; }
+	$(BIN)/python tools/check_site.py _build/html
 
 serve:
 	@test -d _build/html || { echo "no site yet: run 'make book' first"; exit 1; }

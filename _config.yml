@@ -31,7 +31,14 @@ html:
 
 sphinx:
   # MathJax served from the site itself (the default loads it from a CDN: no math offline)
-  extra_extensions: ["sphinx-mathjax-offline"]
+  # eme121.sphinxext.*: the book's own extensions, one module per concern (see its docstring)
+  extra_extensions:
+    - sphinx-mathjax-offline
+    - sphinx_exercise
+    - eme121.sphinxext.latex
+    - eme121.sphinxext.site
+    - eme121.sphinxext.explorer
+    - eme121.sphinxext.course
   config:
     # big assets (the rerun web viewer, the recordings) are copied as they are
     html_extra_path: ["_extra"]

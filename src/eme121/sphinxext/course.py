@@ -1,0 +1,5 @@
+"""Sphinx extension: course (see the package docstring)."""
+
+
+def setup(app):
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
