@@ -36,7 +36,7 @@ def test_a_second_model_object_reads_the_cache_not_the_derivation(tmp_path, monk
     y = np.array([1.1, 0.4, 0.2, -0.3])
     rates = first.rhs(0.0, y, {"f": 2.0})
     entries = list(tmp_path.glob("numeric-lab1-*.json"))
-    assert len(entries) == 1 and cache.source_key() in entries[0].name
+    assert len(entries) == 1 and cache.derivation_key() in entries[0].name
 
     def no_derivation():
         raise AssertionError("derived again although the cache holds this source's entry")
@@ -65,24 +65,41 @@ def test_off_disables_the_cache(tmp_path, monkeypatch):
     assert cache.load("numeric", "x") is None
 
 
-def test_the_key_changes_with_any_source_file(tmp_path):
-    """Stale entries are impossible by construction: the key hashes every package file. Shown on
-    a copy of the package with one comment added."""
+def _package_copy(tmp_path):
     import shutil
     from importlib import resources
 
     src = tmp_path / "src"
     shutil.copytree(str(resources.files("eme121")), src / "eme121",
                     ignore=shutil.ignore_patterns("__pycache__"))
-    code = "import eme121.cache as c; print(c.source_key())"
+    code = "import eme121.cache as c; print(c.source_key(), c.derivation_key())"
 
-    def key():
+    def keys():
         out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, check=True,
                              capture_output=True, text=True, env={"PYTHONPATH": str(src)})
-        return out.stdout.strip()
+        return tuple(out.stdout.split())
 
-    before = key()
-    assert before == cache.source_key()
-    with open(src / "eme121" / "analysis.py", "a") as fh:
+    return src / "eme121", keys
+
+
+def _touch(path):
+    with open(path, "a") as fh:
         fh.write("\n# a change\n")
-    assert key() != before
+
+
+def test_the_keys_change_with_the_source_they_cover(tmp_path):
+    """Stale entries are impossible by construction. Shown on a copy of the package: the source
+    key changes with any file; the derivation key with a model, with a module a model imports
+    inside a function (lab 4's units), with mechanics and the Model type, and not with the plots
+    or the CLI, which no derivation reaches."""
+    package, keys = _package_copy(tmp_path)
+    before = keys()
+    assert before == (cache.source_key(), cache.derivation_key())
+    for name, derivation_changes in [("plots.py", False), ("cli.py", False),
+                                     ("models/lab1.py", True), ("units.py", True),
+                                     ("mechanics.py", True), ("model.py", True)]:
+        _touch(package / name)
+        after = keys()
+        assert after[0] != before[0], name
+        assert (after[1] != before[1]) == derivation_changes, name
+        before = after

@@ -1,15 +1,20 @@
 """An on-disk cache of what the symbolic derivations produce, so that a CLI call, a notebook or a
 test process does not re-derive a model with sympy (seconds to tens of seconds) every time.
 
-Entries are keyed by the package's own source: a hash over every file of the installed
-``eme121`` package (code and data) and the versions of Python and sympy. Any change to any of
-them gives a new key, so a stale entry cannot be read (old entries are simply never looked at
-again; :func:`prune` removes them). The folder is ``$EME121_CACHE_DIR``, else
+Entries are keyed by the source that produced them: a hash over every module of the package that
+the models' code can reach (the files of ``eme121/models`` and, transitively, every package
+module they, ``model.py`` or ``mechanics.py`` import, at module level or inside a function) and the
+versions of Python and sympy (:func:`derivation_key`). Any change to any of them gives a new key,
+so a stale entry cannot be read (old entries are simply never looked at again; :func:`prune`
+removes them); editing a module the derivations cannot reach (plots, the CLI, the book's
+extensions) keeps the entries. :func:`source_key` hashes every file of the package (the
+notebooks' execution cache uses it: a notebook may use anything). The folder is ``$EME121_CACHE_DIR``, else
 ``$XDG_CACHE_HOME/eme121``, else ``~/.cache/eme121``; ``EME121_CACHE_DIR=off`` disables it.
 A folder that cannot be written disables the cache silently: it only saves time.
 """
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 import os
@@ -46,6 +51,67 @@ def source_key() -> str:
     return digest.hexdigest()[:24]
 
 
+# where every derivation starts: the model modules (which reach each other through the
+# registry, by name, so all of them count), the Model type and the mechanics helpers
+DERIVATION_ROOTS = ("models", "model.py", "mechanics.py", "cache.py")
+
+
+@lru_cache(maxsize=1)
+def derivation_key() -> str:
+    """A hash of the package modules the derivations can reach (see the module docstring) and
+    of the Python and sympy versions: the key of the cached numeric forms."""
+    root = Path(str(resources.files(PACKAGE)))
+    digest = hashlib.sha256()
+    digest.update(f"python {sys.version}\nsympy {sp.__version__}\n".encode())
+    for path in sorted(reachable_modules(root), key=lambda p: p.as_posix()):
+        digest.update(path.relative_to(root).as_posix().encode() + b"\0")
+        digest.update(path.read_bytes() + b"\0")
+    return digest.hexdigest()[:24]
+
+
+def reachable_modules(root: Path) -> set[Path]:
+    """The package files reachable from DERIVATION_ROOTS by ``import``/``from ... import``
+    statements anywhere in a module (lazy imports inside functions included)."""
+    todo = []
+    for name in DERIVATION_ROOTS:
+        target = root / name
+        todo += sorted(target.rglob("*.py")) if target.is_dir() else [target]
+    seen: set[Path] = set()
+    while todo:
+        path = todo.pop()
+        if path in seen or not path.is_file():
+            continue
+        seen.add(path)
+        todo += _imported_files(path, root)
+    return seen
+
+
+def _imported_files(path: Path, root: Path) -> list[Path]:
+    package = path.parent.relative_to(root.parent).parts  # ("eme121", "models")
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom):
+            base = list(package[: len(package) - node.level + 1]) if node.level else []
+            if not node.level and not (node.module or "").startswith(PACKAGE):
+                continue
+            dotted = base + (node.module.split(".") if node.module else [])
+            names = [dotted + [a.name] for a in node.names] + [dotted]
+        elif isinstance(node, ast.Import):
+            names = [a.name.split(".") for a in node.names if a.name.startswith(PACKAGE)]
+        else:
+            continue
+        for parts in names:
+            if not parts or parts[0] != PACKAGE:
+                continue
+            rel = Path(*parts[1:]) if len(parts) > 1 else None
+            candidates = (root / "__init__.py",) if rel is None else (
+                root / rel.with_suffix(".py"), root / rel / "__init__.py")
+            for candidate in candidates:
+                if candidate.is_file():
+                    found.append(candidate)
+    return found
+
+
 def _walk(folder: Path):
     for path in folder.rglob("*"):
         if path.is_file() and "__pycache__" not in path.parts and path.suffix in (".py", ".txt"):
@@ -56,7 +122,7 @@ def _entry(kind: str, name: str) -> Path | None:
     folder = cache_dir()
     if folder is None:
         return None
-    return folder / f"{kind}-{name}-{source_key()}.json"
+    return folder / f"{kind}-{name}-{derivation_key()}.json"
 
 
 def load(kind: str, name: str):
@@ -92,7 +158,7 @@ def prune() -> int:
         return 0
     removed = 0
     for path in folder.glob("*.json"):
-        if not path.stem.endswith(source_key()):
+        if not path.stem.endswith(derivation_key()):
             path.unlink(missing_ok=True)
             removed += 1
     return removed
