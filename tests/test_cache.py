@@ -49,13 +49,56 @@ def test_a_second_model_object_reads_the_cache_not_the_derivation(tmp_path, monk
 
 def test_a_damaged_entry_is_derived_again(tmp_path, monkeypatch):
     monkeypatch.setenv("EME121_CACHE_DIR", str(tmp_path))
+    reference = models.get("lab1").rhs(0.0, [1.0, 0.0, 0.0, 0.0])
     fresh("lab1").rhs(0.0, [1, 0, 0, 0])
     entry = next(tmp_path.glob("numeric-lab1-*.json"))
+    generated = next(tmp_path.glob("numerics/eme121_numerics_lab1_*.py"))
     entry.write_text("{not json")
+    generated.unlink()  # else the generated module serves and the entry is not read
     m = fresh("lab1")
-    assert m.rhs(0.0, [1.0, 0.0, 0.0, 0.0])[2] == pytest.approx(models.get("lab1").rhs(
-        0.0, [1.0, 0.0, 0.0, 0.0])[2])
+    assert m.rhs(0.0, [1.0, 0.0, 0.0, 0.0])[2] == pytest.approx(reference[2])
     assert json.loads(entry.read_text())["states"]  # rewritten
+
+
+def test_a_damaged_generated_module_is_written_again(tmp_path, monkeypatch):
+    monkeypatch.setenv("EME121_CACHE_DIR", str(tmp_path))
+    reference = models.get("lab1").rhs(0.0, [1.1, 0.2, 0.3, 0.4], {"f": 2.0})
+    fresh("lab1").rhs(0.0, [1, 0, 0, 0])
+    generated = next(tmp_path.glob("numerics/eme121_numerics_lab1_*.py"))
+    text = generated.read_text()
+    generated.write_text(text[: len(text) // 3])  # cut short, e.g. by a full disk
+    assert np.array_equal(fresh("lab1").rhs(0.0, [1.1, 0.2, 0.3, 0.4], {"f": 2.0}), reference)
+    assert generated.read_text() == text
+
+
+def test_the_generated_numerics_equal_lambdify(tmp_path, monkeypatch):
+    """The printed module against sympy's own lambdify of the same expressions, on random states:
+    the rhs, the Jacobian, the energy and every output (midterm P2: conditions, breakpoints)."""
+    import sympy as sp
+
+    from eme121.model import T_SYMBOL
+
+    monkeypatch.setenv("EME121_CACHE_DIR", str(tmp_path))
+    m = fresh("midterm_p2")
+    form = m._numeric_form
+    args = [T_SYMBOL, *form.states, *form.params]
+    p = m.param_vector()
+    rng = np.random.default_rng(3)
+    f_rhs = sp.lambdify(args, list(form.rhs))
+    f_jac = sp.lambdify(args, sp.Matrix(form.rhs).jacobian(list(form.states)))
+    f_out = {n: sp.lambdify(args, e) for n, e in form.outputs.items()}
+    for _ in range(5):
+        t, y = rng.uniform(0, 2), rng.uniform(-1, 1, len(form.states))
+        b = m.bind()
+        assert np.allclose(b.rhs(t, y), f_rhs(t, *y, *p), rtol=1e-12, atol=1e-12)
+        assert np.allclose(b.jac(t, y), np.array(f_jac(t, *y, *p), float), rtol=1e-12, atol=1e-12)
+        for name, f in f_out.items():
+            assert np.isclose(b.output(name, t, y), float(f(t, *y, *p)), rtol=1e-12, atol=1e-12), name
+    ys = rng.uniform(-1, 1, (len(form.states), 7))
+    f_energy = sp.lambdify(args, form.energy)
+    assert np.allclose(m.bind().energy(ys), f_energy(0.0, *ys, *p), rtol=1e-12)
+    assert m.bind().breakpoints  # midterm P2's torque stops at t_off
+    assert m.bind().breakpoints[0] == pytest.approx(float(p[list(m.param_info).index("t_off")]))
 
 
 def test_off_disables_the_cache(tmp_path, monkeypatch):

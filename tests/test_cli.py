@@ -38,10 +38,12 @@ def test_simulate_csv_reads_back(capsys, tmp_path):
                            "--set", "theta0=55deg", "--t-end", "3", "--out", str(out))
     assert code == 0 and "DOP853" in msg
     rows = list(csv.DictReader(out.open()))
-    assert list(rows[0]) == ["t", "r", "theta", "r_dot", "theta_dot", "tension", "x", "y", "energy"]
-    assert float(rows[0]["r"]) == 2.0 and float(rows[0]["theta"]) == pytest.approx(np.radians(55))
-    assert float(rows[-1]["t"]) == pytest.approx(3.0)
-    e = np.array([float(r["energy"]) for r in rows])
+    assert list(rows[0]) == ["t (s)", "r (m)", "theta (rad)", "r_dot (m/s)", "theta_dot (rad/s)",
+                             "tension (N)", "x (m)", "y (m)", "energy (J)"]
+    assert float(rows[0]["r (m)"]) == 2.0
+    assert float(rows[0]["theta (rad)"]) == pytest.approx(np.radians(55))
+    assert float(rows[-1]["t (s)"]) == pytest.approx(3.0)
+    e = np.array([float(r["energy (J)"]) for r in rows])
     assert np.ptp(e) < 1e-7 * abs(e[0])
 
 
@@ -72,6 +74,15 @@ def test_record(capsys, tmp_path):
     (["simulate", "lab1", "--set", "r0=0.2", "--set", "theta0=0", "--set", "r_dot0=-5",
       "--on-limit", "raise", "--out", "{d}/x.csv"], "state r = 0.001 at t = "),
     (["record", "lab1", "-o", "{d}/x.csv"], "-o must name an .rrd file"),
+    # typed in degrees, reported in degrees
+    (["simulate", "lab1", "--set", "theta0=200deg", "--out", "{d}/x.csv"],
+     "theta0 (initial angle theta(0)) must be in [-180, 180] deg, got 200 deg"),
+    (["simulate", "lab1", "--t-end", "10", "--dt", "1e-9", "--out", "{d}/x.csv"],
+     "--dt 1e-09 s over 10 s gives 10000000001 rows; the most is 10000000"),
+    # root may write anywhere by permission bits: the folder is tried, not inferred
+    (["record", "lab1", "-o", "/proc/x.rrd"], "cannot write /proc/x.rrd: folder /proc is not writable"),
+    (["simulate", "lab1", "--out", "/proc/x.png"], "cannot write /proc/x.png: folder /proc is not writable"),
+    (["view", "{d}/none.rrd"], "cannot open {d}/none.rrd: no such file"),
 ])
 def test_user_errors_are_one_clear_line(capsys, tmp_path, argv, text):
     argv = [a.format(d=tmp_path) for a in argv]
@@ -94,10 +105,52 @@ def test_existing_output_is_kept_without_force(capsys, tmp_path):
     out = tmp_path / "run.csv"
     out.write_text("my data")
     code, _, err = run_cli(capsys, "simulate", "lab1", "--t-end", "1", "--out", str(out))
-    assert code == 2 and "exists; pass overwrite=True (--force)" in err
+    assert code == 2 and "exists; use --force to replace it" in err  # the CLI's words, not the API's
     assert out.read_text() == "my data"
     code, _, _ = run_cli(capsys, "simulate", "lab1", "--t-end", "1", "--out", str(out), "--force")
-    assert code == 0 and out.read_text().startswith("t,r,theta")
+    assert code == 0 and out.read_text().startswith("t (s),r (m),theta (rad)")
+
+
+def test_the_output_rate(capsys, tmp_path):
+    """--dt and --samples set the rows; by default a long run gets enough rows to follow every
+    integrator step (2001 rows over 100 s of lab 1's 1 Hz swing would be aliased), and the rows
+    are the dense solution at those times."""
+    def rows(*options):
+        out = tmp_path / "r.csv"
+        code, msg, err = run_cli(capsys, "simulate", "lab1", "--set", "f=1", *options, "--out",
+                                 str(out), "--force")
+        assert code == 0, err
+        data = np.loadtxt(out, delimiter=",", skiprows=1)
+        return data
+    d = rows("--t-end", "10", "--dt", "0.25")
+    assert d.shape[0] == 41 and np.allclose(np.diff(d[:, 0]), 0.25)
+    s = rows("--t-end", "10", "--samples", "11")
+    assert s.shape[0] == 11 and np.allclose(s[:, 0], np.arange(11.0))
+    assert np.allclose(s[:, 1:], d[::4, 1:], rtol=1e-12, atol=1e-12)  # the same run, resampled
+    long = rows("--t-end", "100")
+    steps = long.shape[0] // 4
+    assert long.shape[0] > 2001 and steps > 500
+
+
+def test_help_is_plain_text(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = capsys.readouterr().out
+    assert "``" not in text and ":func:" not in text and "examples:" in text
+
+
+def test_view_finds_the_viewer_beside_this_python(monkeypatch, tmp_path):
+    """Not on PATH (a venv that is not activated): found beside sys.executable."""
+    from eme121 import cli
+
+    fake = tmp_path / "bin"
+    fake.mkdir()
+    exe = fake / "rerun"
+    exe.write_text("#!/bin/sh\nexit 0\n")
+    exe.chmod(0o755)
+    monkeypatch.setattr(cli.sys, "executable", str(fake / "python"))
+    monkeypatch.setenv("PATH", "/nonexistent")
+    assert cli.find_viewer() == str(exe)
 
 
 def test_simulate_stops_where_the_cart_leaves_the_guide(capsys, tmp_path):
@@ -109,9 +162,9 @@ def test_simulate_stops_where_the_cart_leaves_the_guide(capsys, tmp_path):
     rows = out.read_text().splitlines()
     header = rows[0].split(",")
     last = dict(zip(header, map(float, rows[-1].split(","))))
-    assert last["t"] == pytest.approx(0.6791, abs=2e-3)
-    assert abs(last["N"]) < 1e-6  # the run ends where N reaches zero, not at -18 N
-    assert min(float(r.split(",")[header.index("N")]) for r in rows[1:]) > -1e-6
+    assert last["t (s)"] == pytest.approx(0.6791, abs=2e-3)
+    assert abs(last["N (N)"]) < 1e-6  # the run ends where N reaches zero, not at -18 N
+    assert min(float(r.split(",")[header.index("N (N)")]) for r in rows[1:]) > -1e-6
     code, _, err = run_cli(capsys, "simulate", "midterm_p1", "--t-end", "2", "--on-limit",
                            "raise", "--out", str(tmp_path / "again.csv"))
     assert code == 2 and "leaves guide" in err and len(err.strip().splitlines()) == 1

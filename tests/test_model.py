@@ -32,7 +32,10 @@ def test_rhs_vanishes_at_the_hanging_equilibrium():
     for f in (1.0, 1000.0):
         k = 5.0 * (2 * math.pi * f) ** 2
         y = [1.0 + 5.0 * 9.8 / k, 0.0, 0.0, 0.0]
-        assert np.allclose(lab1.rhs(0.0, y, {"f": f}), 0.0, atol=1e-12)
+        # the spring term (k/m) r cancels (k/m) l0 + g: at 1000 Hz those are 4e7 m/s^2, so the
+        # sum is zero to a few units of their round-off (eps * 4e7 ~ 1e-8), not to 1e-12
+        scale = k / 5.0 * y[0]
+        assert np.allclose(lab1.rhs(0.0, y, {"f": f}), 0.0, atol=8 * np.finfo(float).eps * scale)
 
 
 def test_rhs_values_from_first_principles():

@@ -14,10 +14,10 @@ A folder that cannot be written disables the cache silently: it only saves time.
 """
 from __future__ import annotations
 
-import ast
 import hashlib
 import json
 import os
+import re
 import sys
 import tempfile
 from functools import lru_cache
@@ -86,29 +86,32 @@ def reachable_modules(root: Path) -> set[Path]:
     return seen
 
 
+# "from .x import a, b", "from ..models import (a,\n b)", "from eme121.x import y", "import eme121.x":
+# a regular expression over the text, not a parse: the key is computed in every process, and
+# parsing the model modules took half a second (an import inside a string would only add a file)
+_IMPORT = re.compile(
+    r"^[ \t]*(?:from[ \t]+(\.+|eme121\b)([\w.]*)[ \t]+import[ \t]+(\([^)]*\)|[^\n#]*)"
+    r"|import[ \t]+(eme121[\w.]*))", re.M)
+
+
 def _imported_files(path: Path, root: Path) -> list[Path]:
     package = path.parent.relative_to(root.parent).parts  # ("eme121", "models")
     found = []
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.ImportFrom):
-            base = list(package[: len(package) - node.level + 1]) if node.level else []
-            if not node.level and not (node.module or "").startswith(PACKAGE):
-                continue
-            dotted = base + (node.module.split(".") if node.module else [])
-            names = [dotted + [a.name] for a in node.names] + [dotted]
-        elif isinstance(node, ast.Import):
-            names = [a.name.split(".") for a in node.names if a.name.startswith(PACKAGE)]
+    for dots, module, names, plain in _IMPORT.findall(path.read_text(encoding="utf-8")):
+        if plain:
+            candidates = [plain.split(".")]
         else:
-            continue
-        for parts in names:
+            base = list(package[: len(package) - len(dots) + 1]) if dots.startswith(".") else [PACKAGE]
+            dotted = base + [part for part in module.strip(".").split(".") if part]
+            imported = [n.split(" as ")[0].strip() for n in names.strip("()").split(",")]
+            candidates = [dotted] + [dotted + [n] for n in imported if n.isidentifier()]
+        for parts in candidates:
             if not parts or parts[0] != PACKAGE:
                 continue
             rel = Path(*parts[1:]) if len(parts) > 1 else None
-            candidates = (root / "__init__.py",) if rel is None else (
+            options = (root / "__init__.py",) if rel is None else (
                 root / rel.with_suffix(".py"), root / rel / "__init__.py")
-            for candidate in candidates:
-                if candidate.is_file():
-                    found.append(candidate)
+            found += [c for c in options if c.is_file()]
     return found
 
 

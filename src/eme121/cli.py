@@ -2,13 +2,14 @@
 
 Errors a user can make (unknown model or parameter, a malformed ``--set``, a value out of range,
 an output path that cannot be written or already exists) end with one line naming the problem
-and exit status 2; no traceback.
+and exit status 2; no traceback. A value typed in degrees is reported in degrees.
 """
 from __future__ import annotations
 
 import argparse
 import csv
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -18,6 +19,36 @@ from .errors import ParameterError, SimulationError, UnknownModelError
 from .progress import working
 
 OUTPUT_KINDS = (".csv", ".png", ".svg", ".pdf")
+MAX_SAMPLES = 10_000_000  # rows of one output: beyond this a CSV is gigabytes
+# without --samples/--dt: enough rows to follow every integrator step (4 per step, the
+# integrator's own resolution of the motion), at least DEFAULT_SAMPLES, at most AUTO_SAMPLES_CAP
+DEFAULT_SAMPLES = 2001
+AUTO_SAMPLES_CAP = 200_001
+
+DESCRIPTION = """\
+eme121: the models of EME 121 (Engineering Applications of Dynamics), derived and checked.
+List the models, simulate one into a CSV table or a plot, record it for the rerun viewer, open
+a recording, or print the errata of the course page."""
+
+EPILOG = """\
+examples:
+  python -m eme121 list
+  python -m eme121 simulate lab1 --set f=1 --t-end 10 --out run.csv
+  python -m eme121 simulate lab1 --set theta0=55deg --t-end 100 --dt 0.01 --out run.png
+  python -m eme121 record lab1 -o lab1.rrd
+  python -m eme121 view lab1.rrd
+  python -m eme121 errata lab1
+
+Values are SI; angles may be typed in degrees (45deg). Bad input ends with one line saying
+what is wrong and the valid range (exit status 2). Run 'python -m eme121 COMMAND --help' for a
+command's options."""
+
+
+class Assignment(tuple):
+    """``(name, SI value)``, remembering the unit it was typed in (``"deg"`` or ``""``)."""
+
+    typed_unit = ""
+    typed_value = 0.0
 
 
 def parse_assignment(text: str):
@@ -27,19 +58,62 @@ def parse_assignment(text: str):
     if not sep or not name or not value:
         raise argparse.ArgumentTypeError(
             f"--set takes name=value (e.g. f=1 or theta0=45deg), got {text!r}")
-    scale = 1.0
+    scale, unit = 1.0, ""
     if value.endswith("deg"):
-        value, scale = value[:-3], math.pi / 180.0
+        value, scale, unit = value[:-3].strip(), math.pi / 180.0, "deg"
     try:
         number = float(value)
     except ValueError:
         raise argparse.ArgumentTypeError(
             f"--set {name}: {value!r} is not a number (e.g. {name}=1.5 or {name}=45deg)") from None
-    return name, number * scale
+    out = Assignment((name, number * scale))
+    out.typed_unit, out.typed_value = unit, number
+    return out
+
+
+def check_typed(model, assignment) -> None:
+    """A value typed in degrees, out of its range, is reported in degrees (the range too)."""
+    name, value = assignment
+    if assignment.typed_unit != "deg":
+        return
+    info = model.param_info.get(name) or model.initial_info.get(name) or \
+        model.initial_info.get(f"{name}0")
+    if info is None:
+        return  # model.split names the unknown name
+    try:
+        info.check(value)
+    except ParameterError:
+        deg = math.degrees
+        lo = "(" if info.strict_low or info.low == -math.inf else "["
+        hi = ")" if info.strict_high or info.high == math.inf else "]"
+        raise ParameterError(
+            f"{info.name} ({info.meaning}) must be in {lo}{deg(info.low):g}, {deg(info.high):g}{hi} "
+            f"deg, got {assignment.typed_value:g} deg") from None
+
+
+def positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--samples takes a whole number, got {text!r}") from None
+    if not 2 <= n <= MAX_SAMPLES:
+        raise argparse.ArgumentTypeError(f"--samples must be in [2, {MAX_SAMPLES}], got {n}")
+    return n
+
+
+def positive_float(text: str) -> float:
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--dt takes a number of seconds, got {text!r}") from None
+    if not (math.isfinite(x) and x > 0):
+        raise argparse.ArgumentTypeError(f"--dt must be a time > 0 s, got {text!r}")
+    return x
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog="eme121", description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="python -m eme121", description=DESCRIPTION, epilog=EPILOG,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
     sub.add_parser("list", help="list the models, their parameters and initial conditions")
 
@@ -51,6 +125,12 @@ def build_parser():
         sp.add_argument("--t-end", type=float, default=10.0, help="simulated time, s (10)")
         sp.add_argument("--method", default="auto", help="solver: auto, DOP853, LSODA, Radau, ...")
         sp.add_argument("--force", action="store_true", help="replace an existing output file")
+        rate = sp.add_mutually_exclusive_group()
+        rate.add_argument("--samples", type=positive_int, metavar="N",
+                          help="rows of the output, evenly spaced from 0 to the end (default: "
+                               f"4 per integrator step, at least {DEFAULT_SAMPLES})")
+        rate.add_argument("--dt", type=positive_float, metavar="SECONDS",
+                          help="time between rows of the output, s")
         sp.add_argument("--on-limit", choices=("stop", "raise"), default="stop",
                         help="where the model stops being valid (a state limit or a condition "
                              "such as N >= 0): stop the run there and write what came before "
@@ -74,8 +154,15 @@ def main(argv=None) -> int:
     try:
         return _run(args)
     except (ParameterError, UnknownModelError, SimulationError, OSError) as err:
-        print(f"eme121: error: {err}", file=sys.stderr)
+        print(f"eme121: error: {_one_line(err)}", file=sys.stderr)
         return 2
+
+
+def _one_line(err) -> str:
+    """An OSError raised by the system ("[Errno 13] Permission denied: 'x.png'") as a sentence."""
+    if isinstance(err, OSError) and err.strerror and err.filename:
+        return f"cannot write {err.filename}: {err.strerror.lower()}"
+    return str(err).splitlines()[0] if str(err) else type(err).__name__
 
 
 def _run(args) -> int:
@@ -106,7 +193,11 @@ def _run(args) -> int:
         raise ParameterError(f"--out must end in one of {', '.join(OUTPUT_KINDS)}, got {out.name!r}")
     if args.command == "record" and out.suffix.lower() != ".rrd":
         raise ParameterError(f"-o must name an .rrd file, got {out.name!r}")
-    check_output_path(out, overwrite=args.force)  # before the work, not after
+    check_output_path(out, overwrite=args.force, replace_hint="use --force")  # before the work
+    if args.dt is not None:
+        sample_count(args.t_end, args.dt)  # a --dt too fine for the run fails before the work
+    for assignment in args.assignments:
+        check_typed(model, assignment)
     params, initial = model.split(dict(args.assignments))
 
     from .simulate import simulate
@@ -116,17 +207,59 @@ def _run(args) -> int:
                           method=args.method, on_limit=args.on_limit)
     if result.status != "completed":
         print(f"eme121: note: {result.message}", file=sys.stderr)
+    resample(result, sample_times(result, samples=args.samples, dt=args.dt))
     if args.command == "record":
         from .record import record
 
         with working(f"recording {out.name}"):
-            record(result, out, overwrite=args.force)
+            try:
+                record(result, out, overwrite=args.force)
+            except RuntimeError as err:  # rerun's writer: the folder vanished, a device is full
+                raise OSError(f"cannot write {out}: {err}") from None
     elif out.suffix.lower() == ".csv":
         _write_csv(result, out)
     else:
         _write_plot(result, out)
-    print(f"wrote {out} ({result.method}, {result.status}, t = 0..{result.t_end:g} s)")
+    print(f"wrote {out} ({result.t.size} rows, {result.method}, {result.status}, "
+          f"t = 0..{result.t_end:g} s)")
     return 0
+
+
+def integrator_steps(result) -> int:
+    return sum(max(len(getattr(seg.solution, "ts", ())) - 1, 1) for seg in result.segments)
+
+
+def sample_times(result, *, samples=None, dt=None):
+    """The output's times: ``samples`` evenly spaced rows, or one every ``dt`` seconds, or by
+    default enough rows to follow every integrator step (a long run is not aliased)."""
+    import numpy as np
+
+    t_end = result.t_end
+    if dt is not None:
+        times = np.arange(sample_count(t_end, dt)) * dt
+        return times if times[-1] >= t_end - 1e-12 else np.append(times, t_end)
+    if samples is None:
+        samples = min(max(DEFAULT_SAMPLES, 4 * integrator_steps(result) + 1), AUTO_SAMPLES_CAP)
+    return np.linspace(0.0, t_end, samples)
+
+
+def sample_count(t_end, dt) -> int:
+    n = int(math.floor(t_end / dt + 1e-9)) + 1
+    if n > MAX_SAMPLES:
+        raise ParameterError(f"--dt {dt:g} s over {t_end:g} s gives {n} rows; the most is "
+                             f"{MAX_SAMPLES} (--dt >= {t_end / (MAX_SAMPLES - 1):.3g} s)")
+    return n
+
+
+def resample(result, times) -> None:
+    result.t = times
+    result.y = result.at(times)
+
+
+def header(model, name) -> str:
+    """``"theta (rad)"``: a column's name with the unit of its values (none for pure numbers)."""
+    unit = model.si_unit(name)
+    return f"{name} ({unit})" if unit else name
 
 
 def _write_csv(result, path):
@@ -136,7 +269,7 @@ def _write_csv(result, path):
         columns["energy"] = energy
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(columns)
+        w.writerow([header(result.model, n) for n in columns])
         for row in zip(*columns.values()):
             w.writerow([f"{x:.12g}" for x in row])
 
@@ -156,13 +289,23 @@ def _write_plot(result, path):
     axes[0].figure.savefig(path, dpi=120)
 
 
+def find_viewer() -> str | None:
+    """The rerun viewer of this installation: beside the Python running us (a virtual
+    environment's ``bin``, whether or not it is activated), else on PATH."""
+    here = Path(sys.executable).parent / ("rerun.exe" if sys.platform == "win32" else "rerun")
+    if here.is_file() and os.access(here, os.X_OK):
+        return str(here)
+    return shutil.which("rerun")
+
+
 def _view(file):
     path = Path(file)
     if not path.is_file():
-        raise OSError(f"{path} does not exist")
-    exe = shutil.which("rerun")
+        raise OSError(f"cannot open {path}: no such file")
+    exe = find_viewer()
     if exe is None:
-        raise OSError("the rerun viewer is not installed (it comes with the rerun-sdk package)")
+        raise OSError(f"the rerun viewer is not installed beside {sys.executable} nor on PATH "
+                      f"(it comes with the rerun-sdk package: pip install rerun-sdk)")
     return subprocess.call([exe, str(path)])
 
 

@@ -93,10 +93,11 @@ def load(model_id: str):
     model = models.get(model_id)
     folder = cache.cache_dir() / "compiled"
     folder.mkdir(parents=True, exist_ok=True)
-    # what the generated text depends on: the numeric form, the declarations, the template;
-    # an index from it to the module's name saves generating the text in every process
-    inputs = json.dumps([model._numeric_form.to_json(), repr(model.limits),
-                         repr(model.conditions), repr(model.switches), _template()])
+    # what the generated text depends on: the model's expressions and declarations (both covered
+    # by the derivation key: the model modules, model.py, mechanics) and the template; an index
+    # from it to the module's name saves generating the text (and reading the numeric form) in
+    # every process
+    inputs = json.dumps([cache.derivation_key(), model_id, _template()])
     index = folder / f"index-{model_id}-{hashlib.sha256(inputs.encode()).hexdigest()[:20]}.txt"
     name = index.read_text().strip() if index.exists() else None
     if name is None or not (folder / f"{name}.py").exists():
@@ -120,6 +121,26 @@ def load(model_id: str):
 
 @lru_cache(maxsize=1)
 def coefficients():
+    """scipy's DOP853 tableau as the compiled loop takes it. Read from scipy once per machine and
+    scipy version and kept as JSON beside the compiled modules (exact: floats round-trip), so a
+    process on the compiled path never imports scipy.integrate (a quarter of a second)."""
+    from importlib.metadata import version
+
+    path = cache.cache_dir() / "compiled" / f"dop853-scipy-{version('scipy')}.json"
+    try:
+        arrays = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        arrays = [a.tolist() for a in _coefficients_from_scipy()]
+        try:
+            tmp = path.with_suffix(".tmp")
+            tmp.write_text(json.dumps(arrays), encoding="utf-8")
+            tmp.replace(path)
+        except OSError:
+            pass
+    return tuple(np.ascontiguousarray(np.array(a, float)) for a in arrays)
+
+
+def _coefficients_from_scipy():
     from scipy.integrate._ivp import dop853_coefficients as c
 
     n = c.N_STAGES
@@ -129,7 +150,7 @@ def coefficients():
 
 
 def checks_directions(model) -> np.ndarray:
-    return np.array([d for _, _, d in model._numeric_form.margins(model)], float)
+    return np.array([d for _, _, d in model._compiled.checks], float)
 
 
 def sweep_runs(model, t_eval, y0s, ps, bps, *, rtol, atol, max_evals):

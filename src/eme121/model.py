@@ -73,6 +73,13 @@ class Param:
         return x
 
 
+# units a display may show instead of SI: shown unit -> (SI unit, factor from SI to it)
+_SHOWN_AS = {"deg": ("rad", 180.0 / math.pi), "deg/s": ("rad/s", 180.0 / math.pi),
+             "deg/s^2": ("rad/s^2", 180.0 / math.pi), "mm": ("m", 1000.0), "mm/s": ("m/s", 1000.0),
+             "cm": ("m", 100.0), "rpm": ("rad/s", 30.0 / math.pi), "kN": ("N", 1e-3),
+             "km/h": ("m/s", 3.6), "mph": ("m/s", 3600.0 / 1609.344)}
+
+
 def _fmt(x):
     if x == math.inf:
         return "inf"
@@ -226,11 +233,34 @@ class Model:
 
     @property
     def states(self) -> tuple:
-        return tuple(str(s) for s in self._numeric_form.states)
+        return tuple(self._compiled.states)
 
     @property
     def output_names(self) -> tuple:
-        return tuple(self._numeric_form.outputs)
+        return tuple(self._compiled.outputs)
+
+    def si_unit(self, name: str) -> str:
+        """The unit of a state, output, parameter, "t" or "energy" as its values come (SI, or
+        what the output is computed in, such as rpm): the unit of its parameter or initial
+        condition (``theta0`` for ``theta``), else of its display when that shows it unscaled
+        or as a known multiple of SI (deg, mm, ...), else the unit worked out from the
+        parameters' units (:mod:`eme121.codegen`); "" for a pure number, an angle no
+        declaration names, or a quantity the model does not say."""
+        if name == "t":
+            return "s"
+        if name == "energy":
+            return "J"
+        for info in (self.param_info.get(name), self.initial_info.get(f"{name}0")):
+            if info is not None:
+                return info.unit
+        shown = self.display.get(name)
+        if shown is not None and shown.unit and shown.scale == 1.0:
+            return shown.unit
+        if shown is not None and shown.unit in _SHOWN_AS:
+            si, factor = _SHOWN_AS[shown.unit]
+            if math.isclose(shown.scale, factor):
+                return si
+        return self._compiled.units.get(name, "")
 
     @property
     def params(self) -> dict:
@@ -502,50 +532,31 @@ class Numerics:
     switches: tuple = ()
     breakpoints: tuple = ()
     checks: tuple = ()
+    states: tuple = ()
+    units: dict = field(default_factory=dict)
 
     @classmethod
     def compile(cls, model: Model):
-        form = model._numeric_form
-        states = list(form.states)
-        rhs_exprs = list(form.rhs)
-        output_exprs = dict(form.outputs)
-        psyms = list(form.params)
-        jac_exprs = sp.Matrix(rhs_exprs).jacobian(states)
-        args = [T_SYMBOL, *states, *psyms]
-        _check_free(rhs_exprs, set(args), "right-hand side")
+        """From the model's generated numerics module (:mod:`eme121.codegen`: printed once per
+        source, imported afterwards; no sympy work in a process that finds it)."""
+        from . import codegen
 
-        # math-module scalars are several times faster than numpy for one state at a time
-        f_rhs = sp.lambdify(args, rhs_exprs, modules="math", cse=True)
-        f_jac = sp.lambdify(args, jac_exprs.tolist(), modules="math", cse=True)
-
-        def rhs(t, y, p):
-            return np.array(f_rhs(t, *y, *p), float)
-
-        def jac(t, y, p):
-            return np.array(f_jac(t, *y, *p), float)
-
+        mod = codegen.load(model)
         energy = None
-        if form.energy is not None:
-            f_energy = _vectorized(form.energy, args, "energy")
-            energy = lambda y, p: f_energy(0.0, y, p)  # noqa: E731 (energy is time-free)
-        outputs = {name: _vectorized(expr, args, name) for name, expr in output_exprs.items()}
-
-        checks = form.margins(model)
-        compiled_checks = tuple((label, _scalar(expr, args), d) for label, expr, d in checks)
+        if mod.HAS_ENERGY:
+            energy_at = _vectorized(mod.energy)
+            energy = lambda y, p: energy_at(0.0, y, p)  # noqa: E731 (energy is time-free)
+        outputs = {name: _vectorized(getattr(mod, f"output_{i}")) for i, name in enumerate(mod.OUTPUTS)}
+        checks = tuple((label, _scalar(getattr(mod, f"check_{i}")), d)
+                       for i, (label, d) in enumerate(mod.CHECKS))
         first = 2 * len(model.limits)
-        conditions = tuple((c, _scalar(expr, args)) for c, (_, expr, _) in
-                           zip(model.conditions, checks[first:]))
-        switches = tuple((w, _scalar(expr, args)) for w, (_, expr, _) in
-                         zip(model.switches, checks[first + len(model.conditions):]))
-        pnames = {str(s): s for s in psyms}
-        breakpoints = []
-        for text in model.breakpoints:
-            expr = sp.sympify(text, locals=pnames)
-            _check_free([expr], set(psyms), f"{model.id} breakpoint {text!r}")
-            fb = sp.lambdify(psyms, expr, modules="math")
-            breakpoints.append(lambda p, fb=fb: fb(*p))
-        return cls(rhs=rhs, jac=jac, energy=energy, outputs=outputs, conditions=conditions,
-                   switches=switches, breakpoints=tuple(breakpoints), checks=compiled_checks)
+        n_cond = len(model.conditions)
+        conditions = tuple((c, f) for c, (_, f, _) in zip(model.conditions, checks[first:first + n_cond]))
+        switches = tuple((w, f) for w, (_, f, _) in zip(model.switches, checks[first + n_cond:]))
+        breakpoints = tuple(_of_params(getattr(mod, f"breakpoint_{i}")) for i in range(mod.N_BREAKPOINTS))
+        return cls(rhs=mod.rhs, jac=mod.jac, energy=energy, outputs=outputs, conditions=conditions,
+                   switches=switches, breakpoints=breakpoints, checks=checks, states=mod.STATES,
+                   units=dict(mod.UNITS))
 
 
 def margin(inequality: str, namespace: dict, what: str) -> sp.Expr:
@@ -559,29 +570,31 @@ def margin(inequality: str, namespace: dict, what: str) -> sp.Expr:
         out = rel.lhs - rel.rhs
     else:
         out = rel.rhs - rel.lhs
-    _check_free([out], set(namespace.values()) | {s for v in namespace.values()
+    check_free([out], set(namespace.values()) | {s for v in namespace.values()
                                                   for s in sp.sympify(v).free_symbols}, what)
     return out
 
 
-def _check_free(exprs, allowed, what):
+def check_free(exprs, allowed, what):
     free = set().union(*(sp.sympify(e).free_symbols for e in exprs)) - allowed
     if free:
         raise ValueError(f"{what} has symbols that are neither states nor parameters: {free}")
 
 
-def _scalar(expr, args):
-    f = sp.lambdify(args, expr, modules="math", cse=True)
-    return lambda t, y, p: float(f(t, *y, *p))
+def _of_params(f):
+    return lambda p: f(0.0, (), p)
 
 
-def _vectorized(expr, args, what):
-    _check_free([expr], set(args), what)
-    f = sp.lambdify(args, expr, modules="numpy", cse=True)
+def _scalar(f):
+    return lambda t, y, p: float(f(t, y, p))
+
+
+def _vectorized(f):
+    """For one state or an array (n_states, n_times): the value broadcast to the times' shape
+    (an expression free of the state, a constant, still gives one value per time)."""
 
     def evaluate(t, y, p):
         y = np.asarray(y, float)
-        value = f(t, *y, *p)
-        return np.broadcast_to(np.asarray(value, float), np.shape(y[0])).copy()
+        return np.broadcast_to(np.asarray(f(t, y, p), float), np.shape(y[0])).copy()
 
     return evaluate

@@ -15,7 +15,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from .errors import ConditionError, ParameterError, SimulationError, StateLimitError
 from .model import Model
@@ -336,6 +335,8 @@ def _use_compiled(engine, chosen, events, switches) -> bool:
 
 def _scipy_piece(model, bound, current, t0, t_stop, y_now, chosen, rtol, atol, counter, t_end,
                  events, pending, pending_inputs, event_times):
+    from scipy.integrate import solve_ivp  # here: the compiled path never needs scipy
+
     limit_events = _limit_events(model)
     condition_events = _condition_events(bound)
     input_events = [Event(w.name, lambda t, y, p, f=f: f(t, y), direction=1)
@@ -373,8 +374,6 @@ def _scipy_piece(model, bound, current, t0, t_stop, y_now, chosen, rtol, atol, c
 
 def _compiled_piece(model, bound, t0, t_stop, y_now, rtol, atol, counter, t_end, chosen,
                     pending_inputs):
-    from scipy.optimize import brentq
-
     from . import compiled
 
     left = counter.limit - counter.used
@@ -399,6 +398,8 @@ def _compiled_piece(model, bound, t0, t_stop, y_now, rtol, atol, counter, t_end,
     if status == 0:
         return _Piece(dense.t_max, dense.ys[-1].copy(), dense, (None, None), nfev)
     # a margin crossed zero over the last step: locate the earliest crossing exactly
+    from scipy.optimize import brentq  # only here: a run no check stops never imports scipy
+
     checks = bound.checks
     ta, tb = float(dense.ts[-2]), float(dense.ts[-1])
     best_t, best = tb, None

@@ -97,7 +97,7 @@ def sweep(model: Model, t_end: float, *, params=None, initial=None, n_points: in
         model, t, y0s, ps, bps, rtol=rtol, atol=atol, max_evals=max_evaluations)
     bad = {-1: "the step size fell below round-off", -2: "the evaluation budget was spent",
            -3: "a rate was not finite"}
-    labels = [label for label, _, _ in model._numeric_form.margins(model)]
+    labels = [label for label, _, _ in model._compiled.checks]
     names = []
     for r in range(runs):
         if status[r] < 0:

@@ -16,7 +16,6 @@ import math
 
 import numpy as np
 import sympy as sp
-from scipy.special import ellipk
 
 from ..geometry import Circle, Polyline, spring
 from ..mechanics import (
@@ -101,6 +100,8 @@ def draw(y, p):
 def rigid_pendulum_period(length, g, amplitude):
     """Exact period of a rigid pendulum released from rest at ``amplitude`` (rad):
     T = 4 sqrt(l/g) K(sin^2(amplitude/2)), K the complete elliptic integral (parameter m)."""
+    from scipy.special import ellipk  # here: simulating lab 1 needs no scipy
+
     return 4.0 * math.sqrt(length / g) * float(ellipk(math.sin(amplitude / 2.0) ** 2))
 
 
