@@ -1,5 +1,268 @@
-"""Sphinx extension: latex (see the package docstring)."""
+"""Sphinx extension: latex -- the PDF's tables and equations fit the page.
+
+Sphinx's LaTeX writer sets a table of more than 30 rows as a longtable of ``l`` columns (no
+wrapping: the right-hand columns run off the page) and a shorter one as tabulary (which
+squeezes a column of long formulas into a sliver); it sets every formula at its natural width
+(sympy's long expressions are wider than the page). For the LaTeX builder only, this extension
+
+* gives every table an explicit column spec (:func:`column_widths`): ragged-right paragraph
+  columns whose widths follow the cells' content, a smaller font for wide tables, and a
+  longtable (which breaks across pages) wherever LaTeX allows one;
+* sets every formula through a macro that measures it and shrinks it to the line's width only
+  when it is wider (``\\emeInlineMath``, ``\\emeDisplayMath``, defined in :data:`PREAMBLE`),
+  so a formula that fits is untouched and inline formulas still break at their operators.
+
+The HTML build is not touched. ``tools/check_pdf.py`` checks the result.
+"""
+from __future__ import annotations
+
+import re
+
+from docutils import nodes
+from sphinx import addnodes
+from sphinx.transforms.post_transforms import SphinxPostTransform
+
+# a line of the PDF's body text, in characters of the body font (A4, 10 pt, sphinx's 1 in
+# margins: 452 pt at about 5 pt a character)
+LINE_CHARS = 90
+# the narrowest column, as a fraction of the line, however little it holds
+MIN_FRACTION = 0.08
+# an unbreakable piece (a word, a formula) longer than this is not allowed to widen its column
+# more: it wraps (code), or is shrunk (a formula)
+MAX_TOKEN_CHARS = 40
+
+# \emeInlineMath{tex}: the inline formula as it is when it fits in the line, else shrunk to
+# the line's width (a formula that cannot break would run into the margin).
+# \emeDisplayMath{tex}: the same for a displayed formula, against the display's width less
+# the room of an equation number when it has one (\emeDisplayMath*).
+# Tables: \emeP{fraction} is a ragged-right paragraph column of that fraction of the line.
+PREAMBLE = r"""
+% --- eme121.sphinxext.latex: tables and formulas that fit the page
+\usepackage{graphicx}
+\usepackage{xurl}
+\newsavebox\emeMathBox
+\newlength\emeMathRoom
+\makeatletter
+% a break allowed here that leaves the line before ragged (after a word only: not at the
+% start of a paragraph or cell); no space when it is not taken
+\newcommand\emeRaggedBreak{\ifhmode\ifdim\lastskip>\z@
+  \hskip\z@\@plus 1fil\penalty\z@\hskip\z@\@plus -1fil\relax\fi\fi}
+\newcommand\emeInlineMath[1]{%
+  \sbox\emeMathBox{$#1$}%
+  \ifdim\wd\emeMathBox>\linewidth
+    \emeRaggedBreak\resizebox{\linewidth}{!}{\usebox\emeMathBox}%
+    \hskip\z@\@plus 1fil\penalty\z@\hskip\z@\@plus -1fil\relax
+  \else
+    % a long formula that may not break starts a line rather than run into the margin
+    \ifdim\wd\emeMathBox>.25\linewidth\emeRaggedBreak\fi
+    \(#1\)\fi}
+\newcommand\emeDisplayMath{\@ifstar{\eme@display{3em}}{\eme@display{0pt}}}
+\newcommand\eme@display[2]{%
+  \sbox\emeMathBox{$\displaystyle #2$}%
+  \emeMathRoom=\displaywidth
+  \ifdim\emeMathRoom>\linewidth \emeMathRoom=\linewidth\fi
+  \ifdim\emeMathRoom<1em \emeMathRoom=\linewidth\fi
+  \advance\emeMathRoom by -#1\relax
+  \ifdim\wd\emeMathBox>\emeMathRoom
+    \resizebox{\emeMathRoom}{!}{\usebox\emeMathBox}%
+  \else\usebox\emeMathBox\fi}
+\makeatother
+\newcolumntype{\emeP}[1]{>{\raggedright\arraybackslash\hspace{0pt}}%
+  p{\dimexpr#1\linewidth-2\tabcolsep\relax}}
+% long words, code and numbers wrap rather than run into the margin
+\setlength{\emergencystretch}{3em}
+\sloppy
+% --- end eme121.sphinxext.latex
+"""
+
+# containers in which LaTeX cannot break a longtable across pages (boxes, other tables)
+_NO_LONGTABLE = (nodes.Admonition, nodes.sidebar, nodes.topic, nodes.table, nodes.footnote)
+
+
+def text_width(node: nodes.Node) -> tuple[int, int]:
+    """(natural, unbreakable) width of a cell's content in characters of the body font: the
+    length of its longest paragraph set on one line, and of its longest piece that cannot be
+    broken (a word, or a whole formula)."""
+    natural = longest = 0
+    for para in _paragraphs(node):
+        length = 0
+        for piece in para.traverse(lambda n: isinstance(n, (nodes.Text, nodes.math))):
+            if isinstance(piece, nodes.math):
+                size = math_width(piece.astext())
+                length += size
+                longest = max(longest, size)
+            elif not isinstance(piece.parent, nodes.math):
+                text = piece.astext()
+                length += len(text)
+                longest = max([longest] + [len(w) for w in text.split()])
+        natural = max(natural, length)
+    return natural, longest
+
+
+def _paragraphs(node):
+    paras = [p for p in node.traverse(nodes.TextElement) if not isinstance(p.parent, nodes.TextElement)]
+    return paras or [node]
+
+
+def math_width(tex: str) -> int:
+    """The width of a formula in characters, estimated from its LaTeX: a command is one
+    symbol, sub/superscripts count two thirds, braces and spacing nothing; a fraction is as
+    wide as its wider part."""
+    tex = re.sub(r"\\(left|right|big|Big|bigg|Bigg|displaystyle|mathrm|operatorname|text|mathbf)\b", "", tex)
+    tex = re.sub(r"\\[,;:! ]", "", tex)
+
+    def frac(m):
+        return "x" * max(math_width(m.group(1)), math_width(m.group(2)))
+
+    for _ in range(4):  # nested fractions, innermost first
+        tex = re.sub(r"\\[dt]?frac\{([^{}]*)\}\{([^{}]*)\}", frac, tex)
+    scripts = re.findall(r"[_^](\{[^{}]*\}|\\?[A-Za-z0-9])", tex)
+    tex = re.sub(r"\\[A-Za-z]+", "x", tex)
+    size = len(re.sub(r"[{}\s_^&]", "", tex)) + tex.count(" ") // 3
+    return max(1, size - sum(len(s) for s in scripts) // 3)
+
+
+def column_widths(cells: list[list[tuple[int, int]]], line: int = LINE_CHARS) -> list[float]:
+    """Fractions of the line for each column of a table whose cells (rows of (natural,
+    unbreakable) widths, as :func:`text_width`) are given.
+
+    A table that fits gets its natural widths; else the columns share the line as a browser
+    shares it: a column narrower than its share keeps its natural width, the others split
+    what is left in proportion to their content, none narrower than its longest unbreakable
+    piece (up to MAX_TOKEN_CHARS) or MIN_FRACTION."""
+    ncols = max(len(r) for r in cells)
+    pad = 2  # the column's separation, in characters
+    natural = [pad + max((r[i][0] for r in cells if i < len(r)), default=0) for i in range(ncols)]
+    least = [pad + min(MAX_TOKEN_CHARS, max((r[i][1] for r in cells if i < len(r)), default=0))
+             for i in range(ncols)]
+    least = [max(m, MIN_FRACTION * line) for m in least]
+    if sum(natural) <= line:
+        return [round(n / line, 3) for n in natural]
+    widths = [0.0] * ncols
+    free = list(range(ncols))
+    room = float(line)
+    while True:  # fix the columns that need less than an equal share of what is left
+        share = room / len(free)
+        small = [i for i in free if natural[i] <= share]
+        if not small:
+            break
+        for i in small:
+            widths[i] = natural[i]
+            room -= natural[i]
+            free.remove(i)
+        if not free:
+            break
+    if free:
+        total = sum(natural[i] for i in free)
+        for i in free:
+            widths[i] = room * natural[i] / total
+        # a column under its least width takes it from the widest of the others
+        for i in free:
+            lack = least[i] - widths[i]
+            if lack > 0:
+                donor = max(free, key=lambda j: widths[j] - least[j])
+                give = min(lack, max(0.0, widths[donor] - least[donor]))
+                widths[donor] -= give
+                widths[i] += give
+    scale = line / sum(widths)
+    return [round(w * scale / line, 3) for w in widths]
+
+
+def font_size(ncols: int, natural_total: int, line: int = LINE_CHARS) -> str:
+    """The font of a table: the body's when it fits, smaller when it is wide or has many columns."""
+    if ncols >= 7 or natural_total > 4 * line:
+        return r"\footnotesize"
+    if ncols >= 4 or natural_total > line:
+        return r"\small"
+    return ""
+
+
+class FitTables(SphinxPostTransform):
+    """Every table of a LaTeX build gets a column spec of ragged-right paragraph columns sized
+    to its content (see the module docstring)."""
+
+    default_priority = 400
+    builders = ("latex",)
+
+    def run(self, **kwargs) -> None:
+        for table in list(self.document.findall(nodes.table)):
+            tgroups = [t for t in table.children if isinstance(t, nodes.tgroup)]
+            if len(tgroups) != 1 or table.parent is None:
+                continue
+            tgroup = tgroups[0]
+            rows = list(tgroup.findall(nodes.row))
+            if any(e.get("morecols") or e.get("morerows") for r in rows for e in r.children):
+                continue  # spanning cells: sphinx sizes those itself
+            cells = [[text_width(entry) for entry in row.children] for row in rows]
+            if not cells or not any(cells):
+                continue
+            fractions = column_widths(cells)
+            spec = "".join(r"\emeP{%.3f}" % f for f in fractions)
+            parent = table.parent
+            parent.insert(parent.index(table), addnodes.tabular_col_spec(spec=spec))
+            if not _inside(table, _NO_LONGTABLE) and "longtable" not in table["classes"]:
+                table["classes"].append("longtable")
+            size = font_size(len(fractions), sum(max(c[0] for c in col) for col in zip(*cells)
+                                                 if col))
+            if size:
+                index = parent.index(table)
+                parent.insert(index, nodes.raw("", "\\begingroup%s\n" % size, format="latex"))
+                parent.insert(index + 2, nodes.raw("", "\\endgroup\n", format="latex"))
+
+
+def _inside(node, kinds) -> bool:
+    parent = node.parent
+    while parent is not None:
+        if isinstance(parent, kinds):
+            return True
+        parent = parent.parent
+    return False
+
+
+# a formula that cannot be measured in a box: it labels or tags itself, or is not one formula
+_UNBOXABLE = re.compile(r"\\(tag|label|notag|nonumber|intertext)\b|\\begin\{(align|equation|gather|multline|eqnarray|flalign|alignat)")
+
+
+def visit_math(self, node: nodes.Element) -> None:
+    tex = node.astext()
+    if self.in_title or self.in_caption or _UNBOXABLE.search(tex) or self.table and self.table.has_verbatim:
+        self.body.append(r"\protect\(%s\protect\)" % tex if self.in_title else r"\(%s\)" % tex)
+    else:
+        self.body.append(r"\emeInlineMath{%s}" % tex)
+    raise nodes.SkipNode
+
+
+def visit_math_block(self, node: nodes.Element) -> None:
+    tex = node.astext()
+    label = f"equation:{node['docname']}:{node['label']}" if node.get("label") else None
+    if node.get("nowrap") or _UNBOXABLE.search(tex) or self.config.math_number_all:
+        # an environment of its own (amsmath's align...): as sphinx sets it
+        from sphinx.writers.latex import LaTeXTranslator
+
+        return LaTeXTranslator.visit_math_block(self, node)
+    parts = [p.strip() for p in tex.split("\n\n") if p.strip()]
+    if not parts:
+        raise nodes.SkipNode
+    body = "\\\\\n".join(parts)
+    if label:
+        self.body.append("\\begin{equation}\\label{%s}\n\\emeDisplayMath*{\\begin{aligned}%s\\end{aligned}}\n"
+                         "\\end{equation}\n" % (label, body))
+    else:
+        self.body.append("\\begin{equation*}\n\\emeDisplayMath{\\begin{aligned}%s\\end{aligned}}\n"
+                         "\\end{equation*}\n" % body)
+    raise nodes.SkipNode
+
+
+def add_preamble(app, config) -> None:
+    elements = dict(config.latex_elements or {})
+    if PREAMBLE not in elements.get("preamble", ""):
+        elements["preamble"] = elements.get("preamble", "") + PREAMBLE
+    config.latex_elements = elements
 
 
 def setup(app):
+    app.add_post_transform(FitTables)
+    app.add_node(nodes.math, override=True, latex=(visit_math, None))
+    app.add_node(nodes.math_block, override=True, latex=(visit_math_block, None))
+    app.connect("config-inited", add_preamble)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

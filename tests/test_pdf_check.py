@@ -1,0 +1,135 @@
+"""tools/check_pdf.py's parsing of the LaTeX log, the .tex and the PDF's text, and the LaTeX
+extension's table sizing, on small samples with known answers."""
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+spec = importlib.util.spec_from_file_location("check_pdf", ROOT / "tools" / "check_pdf.py")
+check_pdf = importlib.util.module_from_spec(spec)
+sys.modules["check_pdf"] = check_pdf
+spec.loader.exec_module(check_pdf)
+
+from eme121.sphinxext import latex  # noqa: E402
+
+LOG = r"""
+Chapter 1.
+Overfull \hbox (2816.22322pt too wide) in paragraph at lines 1548--1550
+[]\T1/ntxtlf/m/n/10 Checked:
+Underfull \hbox (badness 10000) in paragraph at lines 12--14
+Overfull \hbox (3.5pt too wide) detected at line 22550
+Overfull \vbox (12.0pt too high) has occurred while \output is active []
+LaTeX Warning: Reference `book/errata:doc-4-1-3' on page 7 undefined on input line 90.
+! Undefined control sequence.
+l.1204 \emeNoSuch
+Output written on eme121.pdf (333 pages).
+"""
+
+
+def test_boxes_are_parsed_with_amounts_and_lines():
+    boxes = check_pdf.parse_boxes(LOG)
+    assert [(b.kind, b.axis, b.amount, b.lines) for b in boxes] == [
+        ("overfull", "hbox", 2816.22322, (1548, 1550)),
+        ("underfull", "hbox", 10000.0, (12, 14)),
+        ("overfull", "hbox", 3.5, (22550, 22550)),
+        ("overfull", "vbox", 12.0, None),
+    ]
+
+
+def test_errors_references_and_pages():
+    assert check_pdf.parse_errors(LOG) == [
+        "LaTeX error: Undefined control sequence. l.1204 \\emeNoSuch",
+        "undefined reference 'book/errata:doc-4-1-3' on page 7",
+    ]
+    assert check_pdf.page_count(LOG) == 333
+    assert check_pdf.page_count("no output") is None
+
+
+def test_box_summary_fails_only_past_the_limit_and_says_where():
+    tex = ["\\chapter{Intro}", "text"] + ["x"] * 1545 + ["\\sphinxstylestrong{Checked:} long"] * 3
+    report, faults = check_pdf.box_summary(check_pdf.parse_boxes(LOG), tex, 20.0)
+    assert report[0] == "overfull boxes: 3 (hbox 2, vbox 1), the widest 2816.2 pt"
+    assert report[1] == "underfull boxes: 1"
+    assert len(faults) == 1  # 3.5 pt and 12 pt are within 20 pt
+    assert faults[0].startswith("overfull hbox 2816.2 pt > 20 pt at tex lines 1548-1550 (Intro): Checked: long")
+
+
+def test_normalize_ignores_line_breaks_hyphens_and_ligatures():
+    assert check_pdf.normalize("the ﬁrst equa-\ntion,  “right”") == "thefirstequationright"
+
+
+def test_prose_segments_skip_math_code_and_markup():
+    md = "A **cart** on a spring, with $x$ the stretch and `k` its rate; see [the page](http://x.y).\n\n```python\nx=1\n```"
+    assert check_pdf.prose_segments(md) == ["A cart on a spring, with", "the stretch and", "its rate; see",
+                                             "the page", "."]
+
+
+def test_key_texts_and_missing_content():
+    cells = ["# Lab 1: a spring pendulum", "Some words here and there, five or more.\n\n## Explorer",
+             "Short.", "The last passage of the chapter is this one."]
+    keys = check_pdf.key_texts(cells)
+    assert keys == {"title": "Lab 1: a spring pendulum",
+                    "first passage": "Some words here and there, five or more.",
+                    "last passage": "The last passage of the chapter is this one."}
+    text = "Lab 1: a spring pen-\ndulum\nSome words here and\nthere, five or more."
+    assert check_pdf.missing_content(text, {"lab1": cells}) == [
+        "lab1: last passage not in the PDF: 'The last passage of the chapter is this one.'"]
+
+
+def test_placeholders_and_raw_markup():
+    text = "ok <IPython.core.display.HTML object> and <Figure size 640x480 with 1 Axes> <foo.Bar object at 0x7f00>"
+    assert check_pdf.placeholders(text) == [
+        "placeholder printed instead of an output: <Figure size 640x480 with 1 Axes>",
+        "placeholder printed instead of an output: <IPython.core.display.HTML",
+        "placeholder printed instead of an output: <foo.Bar object at 0x7f00>",
+    ]
+    tex = "\n".join([
+        r"\chapter{Midterm}",
+        r"\sphinxcode{\sphinxupquote{Hence, since  \$Q\_\textbackslash{}theta = \textbackslash{}tau\$  then}}",
+        r"\begin{sphinxVerbatim}",
+        r"display(sp.Symbol(r\PYG{l+s+s2}{\textbackslash{}frac\{a\}\{b\}}))",
+        r"\end{sphinxVerbatim}",
+        r"\sphinxcode{\sphinxupquote{forcelist}} and \(\frac{a}{b}\)",
+    ])
+    faults = check_pdf.raw_markup(tex)
+    assert faults == ["raw markup printed as text (tex line 2, Midterm): Hence, since $Q_\\theta = \\tau$ then"]
+
+
+def test_column_widths_natural_when_the_table_fits():
+    cells = [[(10, 5), (20, 8)], [(12, 6), (4, 4)]]  # two columns, 12 and 20 characters
+    assert latex.column_widths(cells, line=100) == [0.14, 0.22]
+
+
+def test_column_widths_share_the_line_as_a_browser_does():
+    # where (20), printed (200 chars, long formulas), check (100): too wide for 90
+    cells = [[(20, 8), (200, 30), (100, 12)]]
+    widths = latex.column_widths(cells, line=90)
+    assert sum(widths) == pytest.approx(1.0, abs=0.005)
+    assert widths[0] == pytest.approx(22 / 90, abs=0.005)  # narrow: its natural width
+    assert widths[1] / widths[2] == pytest.approx(202 / 102, rel=0.01)  # the rest in proportion
+
+
+def test_column_widths_keep_an_unbreakable_piece_and_a_minimum():
+    # a column of one long word next to a column of long prose
+    cells = [[(30, 30), (900, 9)], [(2, 2), (5, 5)]]
+    widths = latex.column_widths(cells, line=90)
+    assert widths[0] == pytest.approx(32 / 90, abs=0.005)
+    narrow = latex.column_widths([[(1, 1), (900, 9)]], line=90)
+    assert narrow[0] == pytest.approx(latex.MIN_FRACTION, abs=0.005)
+
+
+def test_math_width_estimates_rendered_symbols():
+    assert latex.math_width(r"\theta") == 1
+    assert latex.math_width(r"\frac{m_c g \sin \theta}{\sin \phi}") < len(r"m_c g \sin \theta")
+    assert latex.math_width(r"\left( a + b \right)") == latex.math_width("(a + b)")
+
+
+def test_font_size_by_width_and_columns():
+    assert latex.font_size(3, 60) == ""
+    assert latex.font_size(3, 200) == r"\small"
+    assert latex.font_size(8, 60) == r"\footnotesize"
+    assert latex.font_size(3, 1000) == r"\footnotesize"
