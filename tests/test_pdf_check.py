@@ -64,8 +64,9 @@ def test_normalize_ignores_line_breaks_hyphens_and_ligatures():
 
 def test_prose_segments_skip_math_code_and_markup():
     md = "A **cart** on a spring, with $x$ the stretch and `k` its rate; see [the page](http://x.y).\n\n```python\nx=1\n```"
-    assert check_pdf.prose_segments(md) == ["A cart on a spring, with", "the stretch and", "its rate; see",
-                                             "the page", "."]
+    # a link's words stay in the run (the PDF prints them in line); its target is dropped
+    assert check_pdf.prose_segments(md) == ["A cart on a spring, with", "the stretch and",
+                                             "its rate; see the page", "."]
 
 
 def test_key_texts_and_missing_content():
@@ -133,3 +134,33 @@ def test_font_size_by_width_and_columns():
     assert latex.font_size(3, 200) == r"\small"
     assert latex.font_size(8, 60) == r"\footnotesize"
     assert latex.font_size(3, 1000) == r"\footnotesize"
+
+
+def test_top_level_breaks_skip_groups_unary_signs_and_left_right():
+    tex = r"-a + \frac{b - c}{d} = \left(e + f\right) - g"
+    assert [tex[i] for i in latex.top_level_breaks(tex)] == ["+", "=", "-"]
+    assert latex.top_level_breaks(r"x^-1 + y \not= z") == [5]
+    assert latex.top_level_breaks(r"\cos(a + b) + c") == [7, 12]
+    assert latex.top_level_breaks(r"\cos(a + b) + c", parens=True) == [12]
+
+
+def test_split_display_breaks_a_long_sum_into_aligned_lines():
+    tex = "y = " + " + ".join(f"a_{{{i}}} x^{{{i}}}" for i in range(40))
+    lines = latex.split_display(tex, symbols=60).split("\\\\\n")
+    assert len(lines) > 2
+    assert lines[0].startswith("&y = a_{0}")  # the left side stays with the first term
+    assert all(line.startswith("&\\qquad + ") for line in lines[1:])
+    assert all(latex.math_width(line) <= 60 + 10 for line in lines)
+    assert "".join(line.replace("&\\qquad", "").replace("&", "") for line in lines).split() == tex.split()
+    # fits, already in lines, or nowhere to break: unchanged
+    assert latex.split_display("a = b", symbols=60) == "a = b"
+    assert latex.split_display(r"a \\ b", symbols=1) == r"a \\ b"
+    assert latex.split_display(r"\frac{" + "x" * 100 + "}{2}", symbols=60) == r"\frac{" + "x" * 100 + "}{2}"
+
+
+def test_inline_math_is_set_in_pieces_with_tex_penalties():
+    assert latex.inline_math(r"\theta") == r"\emeInlineMath{\theta}"
+    assert latex.inline_math(r"a + b = c") == (r"\emeInlineMath{a}\penalty\binoppenalty\emeInlineMath{{}+ b}"
+                                               r"\penalty\relpenalty\emeInlineMath{{}= c}")
+    matrix = r"\begin{bmatrix} a + b \end{bmatrix}"
+    assert latex.inline_math(matrix) == r"\emeInlineMath{" + matrix + "}"

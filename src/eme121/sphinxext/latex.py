@@ -69,6 +69,13 @@ PREAMBLE = r"""
 \makeatother
 \newcolumntype{\emeP}[1]{>{\raggedright\arraybackslash\hspace{0pt}}%
   p{\dimexpr#1\linewidth-2\tabcolsep\relax}}
+% inline code (a sympy expression, a call) also breaks after * + = ) and _, not only after
+% . , ; ? ! / as sphinx allows (code blocks keep sphinx's set)
+\let\emeSphinxUpquote\sphinxupquote
+\protected\def\sphinxupquote#1{{%
+  \def\sphinxbreaksafteractivelist{\do\.\do\,\do\;\do\?\do\!\do\/\do\*\do\+\do\=\do\)}%
+  \let\emeEscapedUnderscore\_\def\_{\emeEscapedUnderscore\discretionary{}{}{}}%
+  \emeSphinxUpquote{#1}}}
 % long words, code and numbers wrap rather than run into the margin
 \setlength{\emergencystretch}{3em}
 \sloppy
@@ -118,8 +125,71 @@ def math_width(tex: str) -> int:
         tex = re.sub(r"\\[dt]?frac\{([^{}]*)\}\{([^{}]*)\}", frac, tex)
     scripts = re.findall(r"[_^](\{[^{}]*\}|\\?[A-Za-z0-9])", tex)
     tex = re.sub(r"\\[A-Za-z]+", "x", tex)
-    size = len(re.sub(r"[{}\s_^&]", "", tex)) + tex.count(" ") // 3
+    # an operator or relation is set with space either side
+    size = len(re.sub(r"[{}\s_^&]", "", tex)) + len(re.findall(r"[-+=<>]", tex))
     return max(1, size - sum(len(s) for s in scripts) // 3)
+
+
+# a displayed line of math, in symbols as :func:`math_width` counts them
+DISPLAY_SYMBOLS = 70
+
+
+def top_level_breaks(tex: str, parens: bool = False) -> list[int]:
+    """Where a formula may be broken: before each relation (=) and each binary + or - outside
+    braces and \\left...\\right pairs (and outside parentheses and brackets, with ``parens``).
+    A sign that starts the formula or follows another operator is unary, not a break."""
+    breaks = []
+    depth = 0
+    last = ""  # the last significant character seen at the top level
+    i = 0
+    while i < len(tex):
+        c = tex[i]
+        if c == "\\":
+            m = re.match(r"\\([A-Za-z]+|.)", tex[i:])
+            word = m.group(1)
+            if word == "left":
+                depth += 1
+            elif word == "right":
+                depth -= 1
+            i += len(m.group(0))
+            last = "x"
+            continue
+        if c == "{" or parens and c in "([":
+            depth += 1
+        elif c == "}" or parens and c in ")]":
+            depth -= 1
+        elif depth == 0 and c in "+-=" and last not in ("", "+", "-", "=", "(", "[", "^", "_", ",") \
+                and not tex[:i].rstrip().endswith("\\not"):
+            breaks.append(i)
+        if not c.isspace():
+            last = c if depth == 0 else "x"
+        i += 1
+    return breaks
+
+
+def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
+    """A one-line formula wider than ``symbols`` broken at its top-level operators into lines
+    of an aligned block (the first line flush, the others indented), as a person would break
+    it; a formula that fits, is already in lines (\\\\, &) or has no place to break is returned
+    as it is (it is shrunk to the line, if need be, when set)."""
+    if "\\\\" in tex or "&" in tex or "\\begin" in tex or math_width(tex) <= symbols:
+        return tex
+    cuts = top_level_breaks(tex, parens=True)
+    if not cuts:
+        return tex
+    pieces = [tex[a:b].strip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
+    lines, current = [], ""
+    for piece in pieces:
+        first_equals = not lines and piece.startswith("=") and "=" not in current
+        if current and math_width(current + piece) > symbols and not first_equals:
+            lines.append(current)
+            current = piece
+        else:
+            current = f"{current} {piece}".strip()
+    lines.append(current)
+    if len(lines) == 1:
+        return tex
+    return "&" + " \\\\\n&\\qquad ".join(lines)
 
 
 def column_widths(cells: list[list[tuple[int, int]]], line: int = LINE_CHARS) -> list[float]:
@@ -132,10 +202,11 @@ def column_widths(cells: list[list[tuple[int, int]]], line: int = LINE_CHARS) ->
     piece (up to MAX_TOKEN_CHARS) or MIN_FRACTION."""
     ncols = max(len(r) for r in cells)
     pad = 2  # the column's separation, in characters
-    natural = [pad + max((r[i][0] for r in cells if i < len(r)), default=0) for i in range(ncols)]
     least = [pad + min(MAX_TOKEN_CHARS, max((r[i][1] for r in cells if i < len(r)), default=0))
              for i in range(ncols)]
     least = [max(m, MIN_FRACTION * line) for m in least]
+    natural = [max(least[i], pad + max((r[i][0] for r in cells if i < len(r)), default=0))
+               for i in range(ncols)]
     if sum(natural) <= line:
         return [round(n / line, 3) for n in natural]
     widths = [0.0] * ncols
@@ -197,7 +268,7 @@ class FitTables(SphinxPostTransform):
             if not cells or not any(cells):
                 continue
             fractions = column_widths(cells)
-            spec = "".join(r"\emeP{%.3f}" % f for f in fractions)
+            spec = "".join(f"\\emeP{{{f:.3f}}}" for f in fractions)
             parent = table.parent
             parent.insert(parent.index(table), addnodes.tabular_col_spec(spec=spec))
             if not _inside(table, _NO_LONGTABLE) and "longtable" not in table["classes"]:
@@ -206,7 +277,7 @@ class FitTables(SphinxPostTransform):
                                                  if col))
             if size:
                 index = parent.index(table)
-                parent.insert(index, nodes.raw("", "\\begingroup%s\n" % size, format="latex"))
+                parent.insert(index, nodes.raw("", "\\begingroup" + size + "\n", format="latex"))
                 parent.insert(index + 2, nodes.raw("", "\\endgroup\n", format="latex"))
 
 
@@ -220,16 +291,31 @@ def _inside(node, kinds) -> bool:
 
 
 # a formula that cannot be measured in a box: it labels or tags itself, or is not one formula
-_UNBOXABLE = re.compile(r"\\(tag|label|notag|nonumber|intertext)\b|\\begin\{(align|equation|gather|multline|eqnarray|flalign|alignat)")
+_UNBOXABLE = re.compile(r"\\(tag|label|notag|nonumber|intertext)\b"
+                        r"|\\begin\{(align|equation|gather|multline|eqnarray|flalign|alignat)")
 
 
 def visit_math(self, node: nodes.Element) -> None:
     tex = node.astext()
     if self.in_title or self.in_caption or _UNBOXABLE.search(tex) or self.table and self.table.has_verbatim:
-        self.body.append(r"\protect\(%s\protect\)" % tex if self.in_title else r"\(%s\)" % tex)
+        self.body.append(r"\protect\(" + tex + r"\protect\)" if self.in_title else r"\(" + tex + r"\)")
     else:
-        self.body.append(r"\emeInlineMath{%s}" % tex)
+        self.body.append(inline_math(tex))
     raise nodes.SkipNode
+
+
+def inline_math(tex: str) -> str:
+    """An inline formula as pieces cut at its top-level operators, each set by
+    \\emeInlineMath (so each is shrunk only if it alone is wider than the line) with TeX's
+    own penalty for a break between them: a long formula wraps at its operators, as TeX wraps
+    a formula, and only a piece that cannot wrap is shrunk."""
+    cuts = [] if re.search(r"\\begin|&|\\\\", tex) else top_level_breaks(tex)
+    pieces = [tex[a:b].strip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
+    out = [r"\emeInlineMath{" + pieces[0] + "}"]
+    for piece in pieces[1:]:
+        penalty = r"\relpenalty" if piece.startswith("=") else r"\binoppenalty"
+        out.append(r"\penalty" + penalty + r"\emeInlineMath{{}" + piece + "}")
+    return "".join(out)
 
 
 def visit_math_block(self, node: nodes.Element) -> None:
@@ -243,13 +329,13 @@ def visit_math_block(self, node: nodes.Element) -> None:
     parts = [p.strip() for p in tex.split("\n\n") if p.strip()]
     if not parts:
         raise nodes.SkipNode
-    body = "\\\\\n".join(parts)
+    body = "\\\\\n".join(split_display(p) for p in parts)
     if label:
-        self.body.append("\\begin{equation}\\label{%s}\n\\emeDisplayMath*{\\begin{aligned}%s\\end{aligned}}\n"
-                         "\\end{equation}\n" % (label, body))
+        self.body.append(f"\\begin{{equation}}\\label{{{label}}}\n"
+                         f"\\emeDisplayMath*{{\\begin{{aligned}}{body}\\end{{aligned}}}}\n\\end{{equation}}\n")
     else:
-        self.body.append("\\begin{equation*}\n\\emeDisplayMath{\\begin{aligned}%s\\end{aligned}}\n"
-                         "\\end{equation*}\n" % body)
+        self.body.append(f"\\begin{{equation*}}\n"
+                         f"\\emeDisplayMath{{\\begin{{aligned}}{body}\\end{{aligned}}}}\n\\end{{equation*}}\n")
     raise nodes.SkipNode
 
 
