@@ -48,8 +48,12 @@ sphinx:
     # Markdown outputs (the errata report) are parsed as MyST, so their $math$ renders
     nb_render_markdown_format: myst
     html_show_copyright: false
+    # --- the PDF (helper pdf): eme121.sphinxext.latex adds its own preamble (tables and
+    # formulas that fit the page) to latex_elements; code lines too long for the page and
+    # without a break point are wrapped anyway (verbatimforcewraps)
     latex_elements:
       papersize: a4paper
       pointsize: 10pt
+      sphinxsetup: "verbatimforcewraps=true, verbatimmaxunderfull=2"
       preamble: |
         \usepackage{amsmath}

@@ -164,3 +164,18 @@ def test_inline_math_is_set_in_pieces_with_tex_penalties():
                                                r"\penalty\relpenalty\emeInlineMath{{}= c}")
     matrix = r"\begin{bmatrix} a + b \end{bmatrix}"
     assert latex.inline_math(matrix) == r"\emeInlineMath{" + matrix + "}"
+
+
+def test_column_widths_follow_the_typical_cell_not_one_long_one():
+    # "check" is short in every row but one; "printed" is long in every row
+    rows = [[(10, 5), (150, 20), (21, 10)] for _ in range(9)] + [[(10, 5), (150, 20), (150, 10)]]
+    where, printed, check = latex.column_widths(rows, line=90)
+    assert printed > 2 * check
+    assert where + printed + check == pytest.approx(1.0, abs=0.005)
+
+
+def test_a_piece_keeps_its_control_space_and_a_sign_after_a_space_is_unary():
+    # "\ " cut to "\" would escape the closing brace (it stopped the PDF)
+    assert latex.inline_math(r"(x + r\sin\theta,\ -r\cos\theta)") == (
+        r"\emeInlineMath{(x }\penalty\binoppenalty\emeInlineMath{{}+ r\sin\theta,\ -r\cos\theta)}")
+    assert latex.inline_math("a + b\\ ").endswith("{{}+ b\\ }")

@@ -231,8 +231,10 @@ def _where(box: Box, tex_lines: list[str]) -> str:
 def pdf_text(pdf: Path) -> str:
     if not shutil.which("pdftotext"):
         sys.exit("check_pdf: pdftotext not found (Debian: apt-get install poppler-utils)")
-    return subprocess.run(["pdftotext", "-enc", "UTF-8", str(pdf), "-"], check=True,
-                          capture_output=True, text=True).stdout
+    done = subprocess.run(["pdftotext", "-enc", "UTF-8", str(pdf), "-"], capture_output=True, text=True)
+    if done.returncode:
+        sys.exit(f"check_pdf: pdftotext cannot read {pdf}: {done.stderr.strip()[:200]}")
+    return done.stdout
 
 
 def main(argv=None) -> int:

@@ -16,6 +16,7 @@ The HTML build is not touched. ``tools/check_pdf.py`` checks the result.
 """
 from __future__ import annotations
 
+import math
 import re
 
 from docutils import nodes
@@ -134,6 +135,9 @@ def math_width(tex: str) -> int:
 DISPLAY_SYMBOLS = 70
 
 
+_SPACES = {" ", ",", ";", ":", "!", "quad", "qquad", "enspace", "thinspace"}
+
+
 def top_level_breaks(tex: str, parens: bool = False) -> list[int]:
     """Where a formula may be broken: before each relation (=) and each binary + or - outside
     braces and \\left...\\right pairs (and outside parentheses and brackets, with ``parens``).
@@ -152,7 +156,8 @@ def top_level_breaks(tex: str, parens: bool = False) -> list[int]:
             elif word == "right":
                 depth -= 1
             i += len(m.group(0))
-            last = "x"
+            if word not in _SPACES:  # a space after a comma leaves a sign unary
+                last = "x"
             continue
         if c == "{" or parens and c in "([":
             depth += 1
@@ -177,7 +182,7 @@ def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
     cuts = top_level_breaks(tex, parens=True)
     if not cuts:
         return tex
-    pieces = [tex[a:b].strip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
+    pieces = [tex[a:b].lstrip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
     lines, current = [], ""
     for piece in pieces:
         first_equals = not lines and piece.startswith("=") and "=" not in current
@@ -185,7 +190,7 @@ def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
             lines.append(current)
             current = piece
         else:
-            current = f"{current} {piece}".strip()
+            current = f"{current} {piece}".lstrip()
     lines.append(current)
     if len(lines) == 1:
         return tex
@@ -198,7 +203,7 @@ def column_widths(cells: list[list[tuple[int, int]]], line: int = LINE_CHARS) ->
 
     A table that fits gets its natural widths; else the columns share the line as a browser
     shares it: a column narrower than its share keeps its natural width, the others split
-    what is left in proportion to their content, none narrower than its longest unbreakable
+    what is left in proportion to their typical (root mean square) cell, none narrower than its longest unbreakable
     piece (up to MAX_TOKEN_CHARS) or MIN_FRACTION."""
     ncols = max(len(r) for r in cells)
     pad = 2  # the column's separation, in characters
@@ -224,9 +229,14 @@ def column_widths(cells: list[list[tuple[int, int]]], line: int = LINE_CHARS) ->
         if not free:
             break
     if free:
-        total = sum(natural[i] for i in free)
+        # the columns that must wrap share what is left by their typical cell (the root mean
+        # square of their cells' widths), not their longest: one long remark in a column of
+        # short ones does not take the room of a column of long formulas
+        demand = {i: math.sqrt(sum((r[i][0] if i < len(r) else 0) ** 2 for r in cells) / len(cells))
+                  for i in free}
+        total = sum(demand.values())
         for i in free:
-            widths[i] = room * natural[i] / total
+            widths[i] = room * demand[i] / total
         # a column under its least width takes it from the widest of the others
         for i in free:
             lack = least[i] - widths[i]
@@ -310,7 +320,8 @@ def inline_math(tex: str) -> str:
     own penalty for a break between them: a long formula wraps at its operators, as TeX wraps
     a formula, and only a piece that cannot wrap is shrunk."""
     cuts = [] if re.search(r"\\begin|&|\\\\", tex) else top_level_breaks(tex)
-    pieces = [tex[a:b].strip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
+    # keep a piece's trailing whitespace: it may end in a control space ("\\ ")
+    pieces = [tex[a:b].lstrip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
     out = [r"\emeInlineMath{" + pieces[0] + "}"]
     for piece in pieces[1:]:
         penalty = r"\relpenalty" if piece.startswith("=") else r"\binoppenalty"
