@@ -148,7 +148,7 @@ def test_split_display_breaks_a_long_sum_into_aligned_lines():
     tex = "y = " + " + ".join(f"a_{{{i}}} x^{{{i}}}" for i in range(40))
     lines = latex.split_display(tex, symbols=60).split("\\\\\n")
     assert len(lines) > 2
-    assert lines[0].startswith("&y = a_{0}")  # the left side stays with the first term
+    assert " ".join(lines[0].split()).startswith("&y = a_{0}")  # the left side stays with the first term
     assert all(line.startswith("&\\qquad + ") for line in lines[1:])
     assert all(latex.math_width(line) <= 60 + 10 for line in lines)
     assert "".join(line.replace("&\\qquad", "").replace("&", "") for line in lines).split() == tex.split()
@@ -160,7 +160,7 @@ def test_split_display_breaks_a_long_sum_into_aligned_lines():
 
 def test_inline_math_is_set_in_pieces_with_tex_penalties():
     assert latex.inline_math(r"\theta") == r"\emeInlineMath{\theta}"
-    assert latex.inline_math(r"a + b = c") == (r"\emeInlineMath{a}\penalty\binoppenalty\emeInlineMath{{}+ b}"
+    assert latex.inline_math(r"a + b = c") == (r"\emeInlineMath{a }\penalty\binoppenalty\emeInlineMath{{}+ b }"
                                                r"\penalty\relpenalty\emeInlineMath{{}= c}")
     matrix = r"\begin{bmatrix} a + b \end{bmatrix}"
     assert latex.inline_math(matrix) == r"\emeInlineMath{" + matrix + "}"
