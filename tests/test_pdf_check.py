@@ -179,3 +179,10 @@ def test_a_piece_keeps_its_control_space_and_a_sign_after_a_space_is_unary():
     assert latex.inline_math(r"(x + r\sin\theta,\ -r\cos\theta)") == (
         r"\emeInlineMath{(x }\penalty\binoppenalty\emeInlineMath{{}+ r\sin\theta,\ -r\cos\theta)}")
     assert latex.inline_math("a + b\\ ").endswith("{{}+ b\\ }")
+
+
+def test_pieces_that_would_not_balance_are_not_cut():
+    assert latex._balanced(r"{}+ r\sin\theta,\ ")
+    assert not latex._balanced("{}+ r\\")  # would escape the closing brace
+    assert latex._balanced("a\\\\")  # a line break is not an escape
+    assert not latex._balanced(r"\left( a")

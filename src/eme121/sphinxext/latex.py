@@ -172,6 +172,14 @@ def top_level_breaks(tex: str, parens: bool = False) -> list[int]:
     return breaks
 
 
+def _balanced(piece: str) -> bool:
+    """Braces and \\left/\\right paired, and no backslash left to escape what follows."""
+    bare = re.sub(r"\\[{}]", "", piece)
+    words = re.findall(r"\\(left|right)\b", piece)
+    return (bare.count("{") == bare.count("}") and words.count("left") == words.count("right")
+            and not re.search(r"(?<!\\)(\\\\)*\\$", piece))
+
+
 def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
     """A one-line formula wider than ``symbols`` broken at its top-level operators into lines
     of an aligned block (the first line flush, the others indented), as a person would break
@@ -180,7 +188,7 @@ def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
     if "\\\\" in tex or "&" in tex or "\\begin" in tex or math_width(tex) <= symbols:
         return tex
     cuts = top_level_breaks(tex, parens=True)
-    if not cuts:
+    if not cuts or not all(_balanced(tex[a:b]) for a, b in zip([0] + cuts, cuts + [len(tex)])):
         return tex
     pieces = [tex[a:b].lstrip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
     lines, current = [], ""
@@ -322,6 +330,8 @@ def inline_math(tex: str) -> str:
     cuts = [] if re.search(r"\\begin|&|\\\\", tex) else top_level_breaks(tex)
     # keep a piece's trailing whitespace: it may end in a control space ("\\ ")
     pieces = [tex[a:b].lstrip() for a, b in zip([0] + cuts, cuts + [len(tex)])]
+    if not all(_balanced(p) for p in pieces):
+        pieces = [tex]  # a cut the scan got wrong: the formula whole, as TeX would set it
     out = [r"\emeInlineMath{" + pieces[0] + "}"]
     for piece in pieces[1:]:
         penalty = r"\relpenalty" if piece.startswith("=") else r"\binoppenalty"
