@@ -8,9 +8,13 @@ squeezes a column of long formulas into a sliver); it sets every formula at its 
 * gives every table an explicit column spec (:func:`column_widths`): ragged-right paragraph
   columns whose widths follow the cells' content, a smaller font for wide tables, and a
   longtable (which breaks across pages) wherever LaTeX allows one;
-* sets every formula through a macro that measures it and shrinks it to the line's width only
-  when it is wider (``\\emeInlineMath``, ``\\emeDisplayMath``, defined in :data:`PREAMBLE`),
-  so a formula that fits is untouched and inline formulas still break at their operators.
+* breaks a long displayed formula at its top-level operators into aligned lines
+  (:func:`split_display`), and sets an inline one in pieces cut at those operators
+  (:func:`inline_math`), so it wraps as TeX wraps a formula;
+* sets every formula (or piece) through a macro that measures it and shrinks it to the line's
+  width only when it is still wider (``\\emeInlineMath``, ``\\emeDisplayMath``, defined in
+  :data:`PREAMBLE`): a formula that fits is untouched;
+* lets inline code break after ``* + = ) _`` too (sympy expressions, calls).
 
 The HTML build is not touched. ``tools/check_pdf.py`` checks the result.
 """
