@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.eme121-installed
 PORT   ?= 8000
 # TeX set for `make pdf` (Debian packages; measured as the smallest that builds the book)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
-                texlive-xetex fonts-freefont-otf lmodern
+                texlive-xetex fonts-freefont-otf lmodern poppler-utils
 
 .PHONY: all book executed test lint pdf pdf-deps check-site browser-deps serve lab bench clean venv
 
@@ -47,7 +47,7 @@ lint: $(STAMP)
 	$(BIN)/ruff check src tests bench tools
 
 pdf-deps:
-	@command -v xelatex >/dev/null && command -v latexmk >/dev/null || \
+	@command -v xelatex >/dev/null && command -v latexmk >/dev/null && command -v pdftotext >/dev/null || \
 	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(TEX_PACKAGES); }
 
 pdf: $(STAMP) pdf-deps executed
@@ -77,6 +77,7 @@ lab: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/bench_lab1.py
 	$(BIN)/python bench/bench_sweep.py
+	$(BIN)/python bench/bench_startup.py
 
 clean:
 	rm -rf _build _extra/rerun-viewer _extra/recordings .pytest_cache
