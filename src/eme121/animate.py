@@ -1,9 +1,16 @@
-"""In-page matplotlib animation and still figures, drawn from a model's geometry."""
+"""In-page matplotlib animation and still figures, drawn from a model's geometry.
+
+Both are laid out with constrained layout: an animation's frames are saved at the figure's own
+size (not cropped to their content as the notebook's still figures are), so its axis labels and
+title must fit inside the canvas (``tests/test_plot_layout.py`` checks it)."""
 from __future__ import annotations
+
+import textwrap
 
 import matplotlib.pyplot as plt
 from matplotlib import animation as mpl_animation
 from matplotlib.patches import Circle as CirclePatch
+from matplotlib.ticker import MaxNLocator
 
 # frames (the sampled shapes of a run) lives with the primitives: the recording shares it
 # without importing matplotlib; animate.frames stays its public name here too
@@ -41,12 +48,19 @@ def _draw(ax, shapes, alpha=1.0):
 
 
 def _axes(all_shapes, size):
-    fig, ax = plt.subplots(figsize=(size, size))
+    fig, ax = plt.subplots(figsize=(size, size), layout="constrained")
     x0, x1, y0, y1 = bounds(all_shapes)
     half = max(x1 - x0, y1 - y0) / 2
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    ax.set_xlim(cx - half, cx + half)
-    ax.set_ylim(cy - half, cy + half)
+    lo, hi = (cx - half, cx + half), (cy - half, cy + half)
+    ax.set_xlim(*lo)
+    ax.set_ylim(*hi)
+    # ticks fixed from the limits: left to the locator, their number (and the width of their
+    # labels) would follow the axes' size, which the layout changes after it has measured them
+    # (the labels of the first frames then leave the canvas)
+    for axis, (a, b) in ((ax.xaxis, lo), (ax.yaxis, hi)):
+        ticks = MaxNLocator(nbins=4).tick_values(a, b)
+        axis.set_ticks(ticks[(ticks >= a) & (ticks <= b)])
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -84,6 +98,16 @@ def snapshots(result, *, n=8, size=4.0, trace=None):
         ax.plot(result[trace[0]], result[trace[1]], color="#7f8c8d", lw=0.8, zorder=0)
     for i, s in enumerate(shapes):
         _draw(ax, s, alpha=0.25 + 0.75 * (i + 1) / n)
-    ax.set_title(f"{result.model.title}: {n} instants, 0 to {times[-1]:.1f} s")
-    fig.tight_layout()
+    ax.set_title(fitted_title(f"{result.model.title}: {n} instants, 0 to {times[-1]:.1f} s",
+                              size), fontsize=TITLE_SIZE)
     return fig
+
+
+TITLE_SIZE = 10  # points
+
+
+def fitted_title(text, width_in, fontsize=TITLE_SIZE):
+    """``text`` broken into lines that fit ``width_in`` inches at ``fontsize`` points (an
+    average glyph is about 0.55 of the font size wide)."""
+    per_line = max(12, int(width_in * 72 / (0.55 * fontsize)))
+    return "\n".join(textwrap.wrap(text, per_line))

@@ -1,6 +1,12 @@
 """Rerun recordings (``.rrd``): the mechanism's geometry frame by frame, the time series of every
 state, output and the energy, and a blueprint laying out the mechanism view beside the plots.
 
+Every series is recorded as the book shows it (:mod:`eme121.quantities`): in its display unit,
+every angle in degrees, and named with its unit ("theta (deg)"). The blueprint groups the series
+into panels of one kind and one unit (angles, lengths, rates, forces, energy, ...), at most
+:data:`MAX_SERIES` a panel, the panels into tabs of at most :data:`MAX_PANELS` (motion, forces,
+energy, other), so that the viewer embedded in a page (560 px high) stays readable.
+
 The file is written without a viewer or network (``RecordingStream.save``). :func:`read_back`
 opens one again, without a viewer, for tests and for the book's checks.
 """
@@ -14,6 +20,8 @@ import rerun.blueprint as rrb
 
 from .geometry import Circle, Polyline, bounds, bounds3d, frames, is_3d, rgb
 from .paths import check_output_path  # noqa: F401 (re-exported: record's callers use it)
+from .quantities import names as series_names
+from .quantities import quantity
 
 TIMELINE = "time"
 
@@ -22,8 +30,9 @@ def record(result, path, *, n_frames=200, overwrite=False, app_id=None):
     """Write ``result`` to an ``.rrd`` file; returns the path.
 
     Every primitive of the mechanism goes to ``mechanism/<name>``, once a frame; every series
-    (:func:`series_of`) to ``plots/<name>``, once a sample; both on the :data:`TIMELINE`. A plane
-    mechanism is shown in a 2D view, one in space in a 3D view (:func:`mechanism`)."""
+    (:func:`series_of`, in its display unit and named with it) to ``plots/<name>``, once a
+    sample; both on the :data:`TIMELINE`. A plane mechanism is shown in a 2D view, one in space
+    in a 3D view (:func:`mechanism`); the series in panels (:func:`panels`)."""
     path = check_output_path(path, overwrite=overwrite)
     rec = rr.RecordingStream(app_id or f"eme121_{result.model.id}")
     # only simulated time: wall-clock timelines would make two recordings of one run differ
@@ -31,13 +40,13 @@ def record(result, path, *, n_frames=200, overwrite=False, app_id=None):
     rec.set_log_tick_enabled(False)
     times, shapes = frames(result, n_frames)
     scene = mechanism(shapes, result.model.title)
-    series = series_of(result)
-    rec.save(str(path), default_blueprint=blueprint(scene.view, series))
+    quantities = quantities_of(result)
+    rec.save(str(path), default_blueprint=blueprint(scene.view, panels(quantities)))
     for ti, frame in zip(times, shapes):
         rec.set_time(TIMELINE, duration=float(ti))
         for s in frame:
             rec.log(f"mechanism/{s.name}", scene.archetype(s))
-    log_series(rec, result.t, series)
+    log_series(rec, result.t, {n: q.values(result) for n, q in quantities.items()}, quantities)
     rec.disconnect()  # flushes and writes the footer
     return path
 
@@ -85,29 +94,88 @@ def mechanism(shapes, title):
     return (Space if is_3d(shapes) else Plane)(shapes, title)
 
 
+#: at most this many series share a panel (one y axis, one unit)
+MAX_SERIES = 4
+#: at most this many panels share a tab
+MAX_PANELS = 4
+#: the tabs, by the kinds of quantity (:data:`eme121.quantities.KINDS`) they hold
+TABS = {
+    "motion": ("angle", "length", "angular rate", "speed", "acceleration",
+               "angular acceleration"),
+    "forces": ("force", "torque"),
+    "energy": ("energy", "power", "momentum", "angular momentum"),
+}
+PLURALS = {"angle": "angles", "length": "lengths", "angular rate": "angular rates",
+           "speed": "speeds", "acceleration": "accelerations", "force": "forces",
+           "torque": "torques", "momentum": "momenta", "angular momentum": "angular momenta",
+           "energy": "energy", "power": "power", "ratio": "ratios",
+           "angular acceleration": "angular accelerations"}
+
+
+def quantities_of(result) -> dict:
+    """name -> :class:`~eme121.quantities.Quantity` of every recorded series: every state,
+    every derived output, and the energy, every angle in degrees."""
+    return {n: quantity(result.model, n, degrees="all") for n in series_names(result)}
+
+
 def series_of(result) -> dict:
-    """name -> values at ``result.t``: every state, every derived output, and the energy."""
-    out = {name: result[name] for name in result.model.states}
-    out.update(result.outputs())
-    e = result.energy()
-    if e is not None:
-        out["energy"] = e
+    """name -> values at ``result.t`` in the recorded (display) unit, for every quantity of
+    :func:`quantities_of`."""
+    return {n: q.values(result) for n, q in quantities_of(result).items()}
+
+
+@dataclass(frozen=True)
+class Panel:
+    """One time-series view: series of one kind, in one unit."""
+
+    title: str  # "angles (deg)"
+    tab: str  # "motion"
+    names: tuple  # the model's names of its series
+
+
+def panels(quantities) -> list:
+    """The :class:`Panel` s of ``quantities`` (name -> Quantity), in the order the series come:
+    one per (kind, unit), split so that none holds more than :data:`MAX_SERIES`."""
+    groups = {}
+    for n, q in quantities.items():
+        groups.setdefault((q.kind, q.unit), []).append(n)
+    out = []
+    for (kind, unit), members in groups.items():
+        tab = next((t for t, kinds in TABS.items() if kind in kinds), "other")
+        base = PLURALS.get(kind, kind)
+        base = f"{base} ({unit})" if unit else base
+        chunks = [members[i:i + MAX_SERIES] for i in range(0, len(members), MAX_SERIES)]
+        for k, chunk in enumerate(chunks):
+            title = base if len(chunks) == 1 else f"{base} {k + 1}/{len(chunks)}"
+            out.append(Panel(title, tab, tuple(chunk)))
     return out
 
 
-def log_series(rec, t, series):
-    """Each of ``series`` (name -> values at times ``t``) as ``Scalars`` under ``plots/<name>``."""
+def log_series(rec, t, series, quantities=None):
+    """Each of ``series`` (name -> values at times ``t``) as ``Scalars`` under ``plots/<name>``,
+    named (``SeriesLines``) with its unit when ``quantities`` (name -> Quantity) is given."""
     index = [rr.TimeColumn(TIMELINE, duration=t)]
     for name, values in series.items():
+        if quantities is not None:
+            rec.log(f"plots/{name}", rr.SeriesLines(names=[quantities[name].short]), static=True)
         rec.send_columns(f"plots/{name}", indexes=index,
                          columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
 
 
-def blueprint(mechanism_view, names):
-    """The layout: ``mechanism_view`` beside a grid of one time-series view per name."""
-    plots = [rrb.TimeSeriesView(origin=f"plots/{n}", name=n) for n in names]
+def blueprint(mechanism_view, plot_panels):
+    """The layout: ``mechanism_view`` (the larger share) beside tabs of time-series panels
+    (:func:`panels`), each tab a grid of at most :data:`MAX_PANELS`."""
+    tabs = []
+    for tab in [*TABS, "other"]:
+        views = [rrb.TimeSeriesView(origin="plots", name=p.title,
+                                    contents=[f"/plots/{n}" for n in p.names])
+                 for p in plot_panels if p.tab == tab]
+        pages = [views[i:i + MAX_PANELS] for i in range(0, len(views), MAX_PANELS)]
+        for k, page in enumerate(pages):
+            name = tab if len(pages) == 1 else f"{tab} {k + 1}"
+            tabs.append(rrb.Grid(*page, grid_columns=1 if len(page) <= 2 else 2, name=name))
     return rrb.Blueprint(
-        rrb.Horizontal(mechanism_view, rrb.Grid(*plots), column_shares=[3, 2]),
+        rrb.Horizontal(mechanism_view, rrb.Tabs(*tabs, active_tab=0), column_shares=[3, 2]),
         # the timeline stays open so the reader can scrub; the side panels make room for the views
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
@@ -126,6 +194,10 @@ class RrdSummary:
     time_range: tuple  # (first, last) in seconds on the "time" timeline
     has_blueprint: bool
     views: dict = field(default_factory=dict)  # view origin -> kind ("2D", "3D", "TimeSeries")
+    # time-series view (panel) title -> the entity paths it shows, in the blueprint's order
+    panels: dict = field(default_factory=dict)
+    # entity path -> the name its series is shown with ("theta (deg)")
+    series_names: dict = field(default_factory=dict)
 
 
 def read_back(path) -> RrdSummary:
@@ -136,10 +208,15 @@ def read_back(path) -> RrdSummary:
     recs = reader.recordings()
     if not recs:
         raise ValueError(f"{path} holds no recording")
-    rows, timelines, tmin, tmax = {}, set(), np.inf, -np.inf
+    rows, timelines, tmin, tmax, names = {}, set(), np.inf, -np.inf, {}
     for chunk in reader.stream().to_chunks():
         entity = chunk.entity_path
         if entity.startswith("/__"):
+            continue
+        if not chunk.timeline_names:  # static: a series' name, not a sample
+            batch = chunk.to_record_batch()
+            if "SeriesLines:names" in batch.schema.names:
+                names[entity] = batch.column("SeriesLines:names").to_pylist()[-1][0]
             continue
         rows[entity] = rows.get(entity, 0) + chunk.num_rows
         timelines.update(chunk.timeline_names)
@@ -147,24 +224,35 @@ def read_back(path) -> RrdSummary:
             batch = chunk.to_record_batch()
             col = batch.column(TIMELINE).cast("int64").to_numpy() / 1e9
             tmin, tmax = min(tmin, col.min()), max(tmax, col.max())
+    views, panels = _views(reader)
     return RrdSummary(recs[0].application_id, rows, frozenset(timelines), (tmin, tmax),
-                      bool(reader.blueprints()), _views(reader))
+                      bool(reader.blueprints()), views, panels, names)
 
 
-def _views(reader) -> dict:
-    """origin -> kind of every view in the blueprints of an open ``RrdReader``."""
-    views = {}
+def _views(reader):
+    """(origin -> kind of every view, title -> queried entity paths of every time-series view)
+    in the blueprints of an open ``RrdReader``."""
+    views, titles, queries = {}, {}, {}
     for store in reader.blueprints():
         for chunk in reader.stream(store=store).to_chunks():
             batch = chunk.to_record_batch()
-            if "ViewBlueprint:class_identifier" not in batch.schema.names:
+            columns = batch.schema.names
+            if "ViewContents:query" in columns:  # /view/<id>/ViewContents
+                view = chunk.entity_path.rsplit("/", 1)[0]
+                queries[view] = tuple(batch.column("ViewContents:query").to_pylist()[-1])
+            if "ViewBlueprint:class_identifier" not in columns:
                 continue
             kinds = batch.column("ViewBlueprint:class_identifier").to_pylist()
             origins = batch.column("ViewBlueprint:space_origin").to_pylist()
-            for kind, origin in zip(kinds, origins):
+            shown = (batch.column("ViewBlueprint:display_name").to_pylist()
+                     if "ViewBlueprint:display_name" in columns else [None] * len(kinds))
+            for kind, origin, title in zip(kinds, origins, shown):
                 if kind and origin:
                     views[origin[0]] = kind[0]
-    return views
+                    if kind[0] == "TimeSeries" and title:
+                        titles[chunk.entity_path] = title[0]
+    panels = {title: queries.get(view, ()) for view, title in titles.items()}
+    return views, panels
 
 
 def read_column(path, entity, column):
