@@ -9,7 +9,7 @@ import pytest
 
 from eme121 import models
 from eme121.geometry import Circle, rgb
-from eme121.record import read_back, read_column, record, series_of
+from eme121.record import MAX_SERIES, panels, read_back, read_column, record, series_of
 from eme121.simulate import simulate
 
 
@@ -29,8 +29,61 @@ def test_recording_read_back(run, tmp_path):
         assert s.rows[f"/mechanism/{name}"] == 50
     for name in (*run.model.states, "tension", "energy"):
         assert s.rows[f"/plots/{name}"] == 401
-    # the blueprint: the mechanism in a 2D view beside one time-series view per series
-    assert s.views == {"mechanism": "2D", **{f"plots/{n}": "TimeSeries" for n in series_of(run)}}
+    # the blueprint: the mechanism in a 2D view beside time-series panels of the series
+    assert s.views == {"mechanism": "2D", "plots": "TimeSeries"}
+    assert set(series_of(run)) == {*run.model.states, *run.model.output_names, "energy"}
+
+
+def test_series_are_named_with_their_units_and_angles_are_in_degrees(run, tmp_path):
+    """Each series is recorded as the book shows it: in its display unit (mm, rpm, ...), every
+    angle in degrees, equal to the run's SI values converted, and named "name (unit)"."""
+    path = record(run, tmp_path / "lab1.rrd", n_frames=5)
+    s = read_back(path)
+    assert s.series_names == {
+        "/plots/r": "r (m)", "/plots/theta": "theta (deg)", "/plots/r_dot": "r_dot (m/s)",
+        "/plots/theta_dot": "theta_dot (deg/s)", "/plots/tension": "tension (N)",
+        "/plots/energy": "energy (J)",
+        # lab1 declares no unit for the bob's position x, y (a Display in models/lab1.py)
+        "/plots/x": "x", "/plots/y": "y"}
+    for name, convert in (("theta", np.degrees), ("theta_dot", np.degrees), ("r", float),
+                          ("tension", float)):
+        t, values = read_column(path, f"/plots/{name}", "Scalars:scalars")
+        want = np.degrees(run[name]) if convert is np.degrees else run[name]
+        assert np.allclose(t, run.t, atol=1e-9)
+        assert np.allclose([v[0] for v in values], want, rtol=1e-12, atol=1e-12)
+
+
+def test_panels_group_series_of_one_unit_a_few_at_a_time(tmp_path):
+    """midterm P2 has 17 series: no panel holds more than MAX_SERIES, each holds one unit (and
+    one kind), every series is in exactly one panel, and a spin rate the model shows in rad/s
+    is recorded in deg/s."""
+    r = simulate(models.get("midterm_p2"), 1.0, n_points=51)
+    path = record(r, tmp_path / "mp2.rrd", n_frames=5)
+    s = read_back(path)
+    series = sorted(e for e in s.rows if e.startswith("/plots/"))
+    assert len(series) == 17
+    shown = [e for members in s.panels.values() for e in members]
+    assert sorted(shown) == series  # each once
+    assert max(len(m) for m in s.panels.values()) <= MAX_SERIES
+    for title, members in s.panels.items():
+        units = {s.series_names[e].rpartition(" (")[2] if "(" in s.series_names[e] else ""
+                 for e in members}
+        assert len(units) == 1, (title, members)
+        unit = units.pop().rstrip(")")
+        assert title.endswith(f"({unit})") or not unit
+    assert s.panels["forces (N)"] == ("/plots/T", "/plots/N", "/plots/F_f")
+    assert s.series_names["/plots/theta_dot"] == "theta_dot (deg/s)"
+    _, w = read_column(path, "/plots/theta_dot", "Scalars:scalars")
+    assert np.allclose([v[0] for v in w], np.degrees(r["theta_dot"]), rtol=1e-12)
+
+
+def test_panels_split_a_large_group_and_tabs_hold_a_few_panels():
+    from eme121.quantities import Quantity
+
+    many = {f"F{i}": Quantity(f"F{i}", f"force {i}", "N") for i in range(9)}
+    got = panels(many)
+    assert [p.title for p in got] == ["forces (N) 1/3", "forces (N) 2/3", "forces (N) 3/3"]
+    assert [len(p.names) for p in got] == [4, 4, 1] and {p.tab for p in got} == {"forces"}
 
 
 def packed(color):
@@ -67,7 +120,7 @@ def test_series_and_geometry_values_survive_the_round_trip(run, tmp_path):
     path = record(run, tmp_path / "lab1.rrd", n_frames=21)
     t, theta = read_column(path, "/plots/theta", "Scalars:scalars")
     assert np.allclose(t, run.t, atol=1e-9)
-    assert np.allclose([v[0] for v in theta], run["theta"], atol=1e-12)
+    assert np.allclose([v[0] for v in theta], np.degrees(run["theta"]), atol=1e-10)  # in deg
     t, pos = read_column(path, "/mechanism/bob", "Points2D:positions")
     assert t.size == 21
     states = run.at(t)

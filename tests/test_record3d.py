@@ -8,7 +8,7 @@ import pytest
 
 from eme121.geometry import Circle, Polyline, Polyline3D, bounds3d, is_3d, oblique_view, project
 from eme121.models.final_p4 import MODEL
-from eme121.record import Space, mechanism, read_back, read_column, record
+from eme121.record import MAX_SERIES, Space, mechanism, read_back, read_column, record
 from eme121.simulate import simulate
 
 
@@ -42,8 +42,26 @@ def test_recording_3d_read_back(run, tmp_path):
         assert s.rows[f"/mechanism/{name}"] == 30
     for name in ("psi", "phi", "normal", "friction", "torque", "kinetic_energy", "energy"):
         assert s.rows[f"/plots/{name}"] == 201
-        assert s.views[f"plots/{name}"] == "TimeSeries"
-    assert s.views["mechanism"] == "3D"
+    assert s.views == {"mechanism": "3D", "plots": "TimeSeries"}
+
+
+def test_3d_recording_series_have_units_angles_in_degrees_and_readable_panels(run, tmp_path):
+    """The series of the 3D model as of the 2D one (tests/test_record.py): named with units,
+    the angles psi and phi in degrees, equal to the run's radians converted, grouped in panels
+    of one unit and at most MAX_SERIES series."""
+    path = record(run, tmp_path / "fp4.rrd", n_frames=5)
+    s = read_back(path)
+    assert s.series_names["/plots/psi"] == "psi (deg)"
+    assert s.series_names["/plots/normal"] == "normal (N)"
+    assert s.series_names["/plots/energy"] == "energy (J)"
+    for name in ("psi", "phi"):
+        t, values = read_column(path, f"/plots/{name}", "Scalars:scalars")
+        assert np.allclose([v[0] for v in values], np.degrees(run[name]), rtol=1e-12)
+    assert s.panels["angles (deg)"] == ("/plots/psi", "/plots/phi")
+    assert s.panels["forces (N)"] == ("/plots/normal", "/plots/friction")
+    assert max(len(v) for v in s.panels.values()) <= MAX_SERIES
+    shown = [e for v in s.panels.values() for e in v]
+    assert sorted(shown) == sorted(e for e in s.rows if e.startswith("/plots/"))
 
 
 def test_3d_positions_survive_the_round_trip(run, tmp_path):

@@ -29,7 +29,7 @@ def _frames2d(result, n_frames):
 def _label_projection(ax, result):
     """A 3D mechanism is shown in an oblique view: its picture axes are not x and y."""
     if is_3d(result.model.geometry(result.at(result.t[:1])[:, 0], result.params)):
-        ax.set_xlabel("oblique view, picture plane (m)")
+        ax.set_xlabel("oblique view (m)")
         ax.set_ylabel("")
 
 
@@ -107,7 +107,8 @@ TITLE_SIZE = 10  # points
 
 
 def fitted_title(text, width_in, fontsize=TITLE_SIZE):
-    """``text`` broken into lines that fit ``width_in`` inches at ``fontsize`` points (an
-    average glyph is about 0.55 of the font size wide)."""
-    per_line = max(12, int(width_in * 72 / (0.55 * fontsize)))
+    """``text`` broken into lines that fit a figure ``width_in`` inches wide at ``fontsize``
+    points: the title is centred over the axes, which the y label and ticks push right by about
+    0.7 in, and a glyph is at most about 0.6 of the font size wide."""
+    per_line = max(12, int((width_in - 0.7) * 72 / (0.6 * fontsize)))
     return "\n".join(textwrap.wrap(text, per_line))

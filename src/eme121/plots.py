@@ -28,10 +28,9 @@ def series(result, name, *, wrap=False):
     """(values in display units, axis label with its unit) of a state, output, "energy" or "t";
     ``wrap`` folds an angle into one turn (see :meth:`Quantity.values`)."""
     q = quantity(result.model, name)
-    label = q.text()
-    if wrap:
-        label = q.text(f"{q.label}, mod {q.turn:g}")
-    return q.values(result, wrap=wrap), label
+    values = q.values(result, wrap=wrap)  # first: a wrapped non-angle is an error
+    label = q.text(f"{q.label}, mod {q.turn:g}") if wrap else q.text()
+    return values, label
 
 
 def plot_pairs(result, pairs, *, axes=None, label=None, ncols=None, wrap=(), **style):

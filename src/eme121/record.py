@@ -105,11 +105,12 @@ TABS = {
     "forces": ("force", "torque"),
     "energy": ("energy", "power", "momentum", "angular momentum"),
 }
-PLURALS = {"angle": "angles", "length": "lengths", "angular rate": "angular rates",
+# short: a panel's title has about 120 px beside its buttons in the embedded viewer
+PLURALS = {"angle": "angles", "length": "lengths", "angular rate": "rates",
            "speed": "speeds", "acceleration": "accelerations", "force": "forces",
-           "torque": "torques", "momentum": "momenta", "angular momentum": "angular momenta",
+           "torque": "torques", "momentum": "momenta", "angular momentum": "ang. momenta",
            "energy": "energy", "power": "power", "ratio": "ratios",
-           "angular acceleration": "angular accelerations"}
+           "angular acceleration": "ang. accelerations", "no unit declared": "no unit"}
 
 
 def quantities_of(result) -> dict:
@@ -175,11 +176,14 @@ def blueprint(mechanism_view, plot_panels):
             name = tab if len(pages) == 1 else f"{tab} {k + 1}"
             tabs.append(rrb.Grid(*page, grid_columns=1 if len(page) <= 2 else 2, name=name))
     return rrb.Blueprint(
-        rrb.Horizontal(mechanism_view, rrb.Tabs(*tabs, active_tab=0), column_shares=[3, 2]),
-        # the timeline stays open so the reader can scrub; the side panels make room for the views
+        # the mechanism as large as the panels: a 2x2 grid of panels needs half of a 772-px column
+        rrb.Horizontal(mechanism_view, rrb.Tabs(*tabs, active_tab=0), column_shares=[1, 1]),
+        # the side panels make room for the views; the time panel stays open in its compact
+        # form (play, speed and the scrubbing bar): expanded, its stream tree takes half of the
+        # 560 px the page gives the viewer
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
-        rrb.TimePanel(state="expanded"),
+        rrb.TimePanel(state="collapsed"),
     )
 
 
@@ -264,6 +268,8 @@ def read_column(path, entity, column):
     for chunk in RrdReader(str(path)).stream().to_chunks():
         if chunk.entity_path != entity:
             continue
+        if not chunk.timeline_names:
+            continue  # static (a series' name): no samples
         batch = chunk.to_record_batch()
         if column not in batch.schema.names:
             raise KeyError(f"{entity} has no column {column!r}; it has {batch.schema.names}")
