@@ -16,14 +16,6 @@ def subplots(nrows=1, ncols=1, **kw):
     return plt.subplots(nrows, ncols, **kw)
 
 
-def fit(fig):
-    """Give ``fig`` constrained layout if it has no layout engine yet (a figure the caller
-    made with plain ``plt.subplots``); a figure laid out otherwise is left alone."""
-    if fig.get_layout_engine() is None:
-        fig.set_layout_engine("constrained")
-    return fig
-
-
 def series(result, name, *, wrap=False):
     """(values in display units, axis label with its unit) of a state, output, "energy" or "t";
     ``wrap`` folds an angle into one turn (see :meth:`Quantity.values`)."""
