@@ -24,8 +24,18 @@ latex:
   latex_documents:
     targetname: eme121.tex
 
+# course: the source repository, in one place. The theme's repository button and source links,
+# the footer's source link and the install line on the root page (eme121.sphinxext.course) all
+# read repository.url. PLACEHOLDER: the repository is not published yet; set the real URL here.
+repository:
+  url: https://github.com/eme121-book/eme121
+  branch: main
+  path_to_book: ""
+
 html:
-  use_repository_button: false
+  # course: the repository button (reads repository.url); the footer (version, build date, PDF,
+  # source, licence) is written by eme121.sphinxext.course on every page
+  use_repository_button: true
   use_issues_button: false
   home_page_in_navbar: true
 

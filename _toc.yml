@@ -32,3 +32,7 @@ parts:
     chapters:
       - file: book/errata
       - file: book/replay
+  - caption: The source and the licence
+    chapters:
+      - file: book/course-page
+      - file: book/licence
