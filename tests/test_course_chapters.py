@@ -98,7 +98,7 @@ def test_build_date_honours_source_date_epoch(monkeypatch):
 
 
 def test_licence_states_the_three_terms():
-    text = (ROOT / "LICENSE").read_text()
+    text = " ".join((ROOT / "LICENSE").read_text().split())
     assert "MIT" in text and "CC BY 4.0" in text and "Nasser M. Abbasi" in text
     assert "quote" in text and "Neither licence above" in text
     assert "../LICENSE" in (ROOT / "book" / "licence.md").read_text()

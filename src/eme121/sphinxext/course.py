@@ -105,14 +105,18 @@ def course_page_markdown(builder_format: str, url: str) -> str:
         "- **Its mistakes are kept.** Nothing here is corrected; every equation was checked against",
         "  the book's derivations, and each mistake found is on the [errata page](errata.ipynb),",
         "  which links to the section here where it is.",
-        "- The title block and the contents (with the page numbers of the author's PDF) are replaced",
-        "  by this preface and the page's contents in the sidebar; headings take levels that follow",
-        "  their section numbers; three equation numbers written `\\tag{..}` inside a multi-line",
-        "  display are written `\\quad (..)`, as the page writes all the others, so that they render.",
-        "",
     ]
     if builder_format == "html":
+        preface += [
+            "- The title block and the contents (with the page numbers of the author's PDF) are",
+            "  replaced by this preface and the page's contents in the sidebar; headings take levels that",
+            "  follow their section numbers; three equation numbers written `\\tag{..}` inside a",
+            "  multi-line display are written `\\quad (..)`, as the page writes all the others, so that",
+            "  they render.",
+            "",
+        ]
         return "\n".join(preface) + "\n" + body_markdown()
+    preface.append("")
     pdf = [
         "The page itself is not printed in this PDF: it ran to over 200 pages in its author's PDF,",
         "with 3750 lines of MATLAB and Mathematica listings. Read it in the web edition (the page *The",
