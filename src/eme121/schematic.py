@@ -416,10 +416,14 @@ def draw(model_id: str, spec: Spec | None = None) -> Schematic:
     fig, ax = plt.subplots(figsize=spec.size, layout="constrained")
     ax.set_aspect("equal")
     ax.axis("off")
-    _draw_bodies(ax, scene.shapes)
-    painter = _Painter(ax, scene)
-    placed = [painter.paint(a) for a in spec.annotations]
-    painter.fit()
+    try:
+        _draw_bodies(ax, scene.shapes)
+        painter = _Painter(ax, scene)
+        placed = [painter.paint(a) for a in spec.annotations]
+        painter.fit()
+    except Exception:
+        plt.close(fig)  # a spec that fails leaves no half-drawn figure behind
+        raise
     if spec.title:
         ax.set_title(spec.title, fontsize=10)
     return Schematic(fig, ax, scene, placed)

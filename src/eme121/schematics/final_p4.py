@@ -25,8 +25,9 @@ SPEC = Spec(
         Note("$C$", C, (0.02, 0.04)),
     ),
     caption="The disk on its circle, seen obliquely (at $\\psi = 0$): the frame $Oxyz$ turns "
-            "with the axle at $\\omega_0$ about the post ($y$ along the axle from $O$ to the centre "
-            "$C$, $z$ up), the disk spins at $\\omega_{disk}$ about $-y$; the ground pushes up with "
+            "with the axle about the post at $\\omega_0$, positive counter-clockwise seen from "
+            "above ($y$ along the axle from $O$ to the centre $C$, $z$ up), "
+            "the disk spins at $\\omega_{disk}$ about $-y$; the ground pushes up with "
             "$N$ and its friction toward the post supplies the whole centripetal force "
             "$ML\\omega_0^2$ (the document's assumption).",
 )
