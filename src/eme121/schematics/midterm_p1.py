@@ -16,7 +16,7 @@ SPEC = Spec(
         Note("$O$", O, (-0.05, -0.04)),
         Angle("theta", O, "up", to="pin", sense="cw", radius=0.22, datum_length=1.6),
         Angle("phi", "pin", Along(O, "pin"), to="bob", sense="cw", radius=0.1, datum_length=2.2),
-        Dimension("$R$", O, "pin", shift=0.05),
+        Dimension("$R$", O, "pin", shift=-0.05),
         Dimension("$L$", "pin", "bob", shift=-0.04),
         Force("$N$", CONTACT, Along(O, "pin"), head_at=True, length=0.12),
         Force("$Mg$", "pin", "down", length=0.12),

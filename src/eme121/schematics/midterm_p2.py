@@ -9,12 +9,12 @@ from ..schematic import Along, Angle, Dimension, Force, Hatch, Linear, Moment, N
 CONTACT = Rim("cylinder", "down")
 
 SPEC = Spec(
-    state={"theta": math.radians(30.0), "x": 0.11},
+    state={"theta": math.radians(30.0), "x": 0.15},
     annotations=(
         Hatch("ground", "down", spacing=0.025),
         Angle("theta", "centre", "up", to="mass", sense="cw", radius=0.16, datum_length=2.6),
         Linear("x", "mass", shift=0.07),
-        Moment("$\\tau$", "centre", sense="cw", radius=0.07),
+        Moment("$\\tau$", "centre", sense="cw", radius=0.045),
         Force("$N$", CONTACT, "up", head_at=True, length=0.12),
         Force("$F_f$", CONTACT, "left", length=0.14),
         Force("$T$", "mass", Normal("centre", "mass"), length=0.12),
@@ -23,7 +23,7 @@ SPEC = Spec(
         Dimension("$R$", "centre", CONTACT, shift=-0.3),
         Note("$M,\\ I$", "centre", (-0.12, -0.1)),
     ),
-    caption="The cylinder rolled by $\\theta = 30^\\circ$ with the mass at $x = 0.11$ m in the "
+    caption="The cylinder rolled by $\\theta = 30^\\circ$ with the mass at $x = 0.15$ m in the "
             "slot: $\\theta$ is clockwise positive (rolling to the right), zero with the slot "
             "straight up; $x$ runs along the slot from the centre. The torque $\\tau$ is "
             "clockwise; the ground pushes with $N$ (up) and $F_f$ (positive to the left); the "
