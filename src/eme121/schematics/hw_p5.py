@@ -20,9 +20,9 @@ SPEC = Spec(
         Force("$F_f$", CONTACT, "left", length=0.1),
         Force("$N$", CONTACT, "up", head_at=True, length=0.1),
         Force("$mg$", "centre", "down", length=0.06),
-        Dimension("$R$", "centre", CONTACT, shift=-0.16),
+        Dimension("$R$", "centre", Rim("cylinder", 150.0), shift=0.0),
         Note("$k$", "spring@0.5", (0.0, 0.04)),
-        Note("$b$", "damper_pot[1]", (-0.01, -0.05)),
+        Note("$b$", "damper_pot[2]", (-0.04, 0.0)),
         Note("$M$", "cart[3]", (0.03, -0.04)),
     ),
     caption="The cylinder turned by $\\theta = 40^\\circ$ on the cart's deck (the view moves "

@@ -19,9 +19,9 @@ SPEC = Spec(
         Force("$N$", "mass", Along("axis", A), length=0.1),
         Force("$ky$", "mass", Along("mass", A), length=0.1),
         Axes("axis", (("$\\hat b_x$", Along("axis", A)), ("$\\hat b_y$", Along(A, "mass"))),
-             length=0.12),
+             length=0.08),
         Note("$O$", "axis", (-0.04, -0.04)),
-        Note("$A$", A, (-0.03, -0.04)),
+        Note("$A$", A, (0.03, -0.05)),
         Note("$m$", "mass", (-0.05, 0.03)),
     ),
     caption="The disk (seen from above) turned by $\\theta = 35^\\circ$ with the mass at "

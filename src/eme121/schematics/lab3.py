@@ -32,7 +32,7 @@ def spec(rigid: bool) -> Spec:
         extra = (
             Force("$S$", "rod_end", Along("pin", "rod_end"), length=0.12),
             Force("$N_P$", Mid("piston[2]", "piston[3]"), "down", head_at=True, length=0.1),
-            Note("$P$", "piston[1]", (0.02, -0.05)),
+            Note("$P$", "piston[1]", (0.02, -0.03)),
         )
         caption = ("The rigid slider-crank at $\\theta = 50^\\circ$: $\\theta$ is measured from "
                    "the perpendicular to the cylinder axis, clockwise positive (the crank pin "
@@ -43,7 +43,7 @@ def spec(rigid: bool) -> Spec:
         extra = (
             Sense("$x$", "piston[2]", "right", length=0.1, offset=(0.0, 0.04)),
             Note("$k,\\ b$", "spring_deflection_x50@0.5", (0.0, 0.06)),
-            Note("$P$", "piston[1]", (0.02, -0.05)),
+            Note("$P$", "piston[1]", (0.02, -0.03)),
         )
         caption = ("The slider-crank at $\\theta = 50^\\circ$: $\\theta$ from the perpendicular "
                    "to the cylinder axis, clockwise positive (the crank pin $C$ goes toward the "

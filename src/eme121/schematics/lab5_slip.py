@@ -25,7 +25,7 @@ def spec(slip: bool) -> Spec:
             Sense("$U$", "car[2]", "right", length=0.1, offset=(0.0, 0.04)),
             Dimension("$a$", "G", "hitch", shift=-0.06),
             Dimension("$b$", AXLE, "G", shift=-0.06),
-            Note("$G$", "G", (-0.02, -0.05)),
+            Note("$G$", "G", (-0.04, 0.04)),
             Note("car", "car[1]", (-0.08, 0.05)),
         ),
         caption="The trailer from above in the frame moving with the car, at $\\theta = "
