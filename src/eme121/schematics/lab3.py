@@ -1,7 +1,7 @@
 """Lab 3 (4.3): the slider-crank. theta the crank angle from the perpendicular to the cylinder
 axis (up), clockwise (the pin moves toward the piston over the top); the rod end E at f(theta)
 from O along the axis, the piston P at x (its spring deflection x - f(theta) drawn magnified);
-the motor torque tau_m on the flywheel, the virtual spring k and damper b between E and P.
+the motor torque tau (the handout's tau_m) on the flywheel, the virtual spring k and damper b between E and P.
 The rigid-rod model (``lab3_rigid``) shares the drawing: :func:`spec` gives each its forces."""
 import math
 
@@ -20,7 +20,7 @@ def spec(rigid: bool) -> Spec:
     common = (
         Support("centre", "down", width=0.1),
         Angle("theta", "centre", "up", to="pin", sense="cw", radius=0.22, datum_length=1.3),
-        Moment("$\\tau_m$", "centre", sense="cw", radius=0.09),
+        Moment("$\\tau$", "centre", sense="cw", radius=0.09),
         Dimension("$R$", "centre", "pin", shift=-0.04),
         Dimension("$L$", "pin", "rod_end", shift=0.04),
         Dimension("$f(\\theta)$", "centre", "rod_end", shift=-0.2),
@@ -49,7 +49,7 @@ def spec(rigid: bool) -> Spec:
                    "to the cylinder axis, clockwise positive (the crank pin $C$ goes toward the "
                    "piston over the top); the rod end $E$ is at $f(\\theta)$ from $O$, the piston "
                    "$P$ at $x$, joined to $E$ by the virtual spring $k$ and damper $b$ (its "
-                   "deflection $x - f(\\theta)$ drawn 50 times magnified). $\\tau_m$ drives the "
+                   "deflection $x - f(\\theta)$ drawn 50 times magnified). The torque $\\tau$ drives the "
                    "flywheel.")
     theta = math.radians(50.0)
     state = {"theta": theta}

@@ -2,7 +2,7 @@
 on it. theta from the upward vertical through the guide's centre O, clockwise (the cart goes
 downhill as it grows); phi of the rod relative to the outward radius through the cart, clockwise;
 N the guide's push on the cart (outward), T the rod force (positive pushing: compression), the
-weights Mg and mg (the document writes M for the cart)."""
+weights m_c g and mg (the chapter writes m_c for the cart, the document M)."""
 import math
 
 from ..schematic import Along, Angle, Dimension, Force, Mid, Note, Spec
@@ -19,14 +19,14 @@ SPEC = Spec(
         Dimension("$R$", O, "pin", shift=-0.05),
         Dimension("$L$", "pin", "bob", shift=-0.04),
         Force("$N$", CONTACT, Along(O, "pin"), head_at=True, length=0.12),
-        Force("$Mg$", "pin", "down", length=0.12),
+        Force("$m_c g$", "pin", "down", length=0.12),
         Force("$T$", "pin", Along("bob", "pin"), length=0.1),
         Force("$T$", "bob", Along("pin", "bob"), length=0.1),
         Force("$mg$", "bob", "down", length=0.12),
-        Note("$M$", "cart[2]", (0.02, -0.02)),
+        Note("$m_c$", "cart[3]", (-0.05, 0.02)),
         Note("$m$", "bob", (0.03, 0.02)),
     ),
-    caption="The cart $M$ at $\\theta = 28^\\circ$ on the guide of radius $R$, the pendulum "
+    caption="The cart $m_c$ (the document's $M$) at $\\theta = 28^\\circ$ on the guide of radius $R$, the pendulum "
             "$m$ at $\\phi = 32^\\circ$: $\\theta$ is measured at the guide's centre $O$ from the "
             "upward vertical and $\\phi$ from the outward radius through the cart, both clockwise "
             "positive; $N$ is the guide's push on the cart, $T$ the rod force, positive in "

@@ -21,7 +21,7 @@ SPEC = Spec(
         Force("$mg$", "mass", "down", length=0.1),
         Force("$kx$", "mass", Along("mass", "centre"), length=0.08),
         Dimension("$R$", "centre", CONTACT, shift=-0.3),
-        Note("$M,\\ I$", "centre", (-0.12, -0.1)),
+        Note("$m_c,\\ I_c$", "centre", (-0.12, -0.1)),
     ),
     caption="The cylinder rolled by $\\theta = 30^\\circ$ with the mass at $x = 0.15$ m in the "
             "slot: $\\theta$ is clockwise positive (rolling to the right), zero with the slot "
