@@ -278,6 +278,7 @@ class Force:
     direction: object
     length: float = 0.14
     head_at: bool = False
+    side: int = 0  # +1 / -1: the label beside the arrow's middle (left / right of it), not at its end
 
 
 @dataclass(frozen=True)
@@ -465,10 +466,10 @@ class _Painter:
                                           shrinkA=0, shrinkB=0))
         self._grow(tail, head)
 
-    def _text(self, label, at, away, color):
-        """``label`` next to ``at``, pushed out along ``away`` (unit)."""
-        gap = 0.035 * self.scene.size
-        pos = np.asarray(at) + gap * np.asarray(away)
+    def _text(self, label, at, away, color, gap=0.035):
+        """``label`` next to ``at``, pushed out along ``away`` (unit) by ``gap`` (a fraction of
+        the scene) and aligned on that side."""
+        pos = np.asarray(at) + gap * self.scene.size * np.asarray(away)
         ha = "left" if away[0] > 0.3 else "right" if away[0] < -0.3 else "center"
         va = "bottom" if away[1] > 0.3 else "top" if away[1] < -0.3 else "center"
         t = self.ax.text(pos[0], pos[1], label, color=color, fontsize=12, ha=ha, va=va, zorder=6,
@@ -575,6 +576,8 @@ class _Painter:
         tail, head = (p - length * u, p) if a.head_at else (p, p + length * u)
         self._arrow(tail, head, FORCE, lw=2.0)
         label_at, away = (tail, -u) if a.head_at else (head, u)
+        if a.side:
+            label_at, away = 0.5 * (tail + head), a.side * np.array([-u[1], u[0]])
         t = self._text(a.label, label_at, away, FORCE)
         return Placed("force", a.label, {"at": p, "tail": tail, "head": head}, t)
 
@@ -662,8 +665,7 @@ class _Painter:
         pos = p + s.size * off
         n = float(np.hypot(*off))
         away = off / n if n > 0 else np.array([0.0, 1.0])
-        t = self._text(a.label, p, away, "#222222")
-        t.set_position(pos)
+        t = self._text(a.label, pos, away, "#222222", gap=0.0)
         return Placed("note", a.label, {"at": p}, t)
 
     def fit(self):

@@ -14,7 +14,7 @@ SPEC = Spec(
         Angle("theta", "pivot", "down", to="bob", radius=0.28),
         Linear("r", "bob", shift=-0.08),
         Force("$mg$", "bob", "down", length=0.2),
-        Force("$k(r-l_0)$", "bob", Along("bob", "pivot"), length=0.22),
+        Force("$k(r-l_0)$", "bob", Along("bob", "pivot"), length=0.16, side=-1),
         Axes("pivot", (("$\\hat n_x$", "down"), ("$\\hat n_y$", "right")), length=0.14, offset=(0.25, 0.0)),
     ),
     caption="The spring pendulum at $r = 1.2$ m, $\\theta = 35^\\circ$: $r$ is measured from the "
