@@ -6,7 +6,9 @@ the model's own data, in this order:
 
 1. its :class:`~eme121.model.Display` (label, scale, unit), when the model declares one;
 2. for a state, the unit of its initial condition ``<state>0`` (a :class:`~eme121.model.Param`);
-3. the total energy ``"energy"`` is in J and time ``"t"`` in s by the package contract.
+3. the total energy ``"energy"`` is in J and time ``"t"`` in s by the package contract;
+4. else the unit worked out from the parameters' units (:meth:`~eme121.model.Model.si_unit`,
+   inferred with pint when the model's numerics are printed).
 
 A quantity in radians (rad, rad/s, rad/s^2) is shown in degrees: the book reads angles in
 degrees, as the document's GUIs did. Where a model's ``Display`` says rad on purpose (midterm
@@ -109,7 +111,8 @@ def quantity(model, name, *, degrees="undeclared") -> Quantity:
     elif name == "energy":
         label, scale, unit, declared = "total energy", 1.0, "J", True
     else:
-        label, scale, unit, declared = name, 1.0, "", False
+        unit = model.si_unit(name)  # inferred from the parameters' units ("" for a pure number)
+        label, scale, declared = name, 1.0, bool(unit)
     if unit in DEGREES and (d is None or degrees == "all"):
         unit, factor = DEGREES[unit]
         scale *= factor
