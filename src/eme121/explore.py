@@ -53,12 +53,24 @@ def explorer(model, pairs, *, t_end=10.0, degrees=("theta0", "theta_dot0")):
     labels = [w.HBox([b, w.Label(unit)]) for b, _, unit in boxes.values()]
     panel = w.VBox([w.GridBox(labels + [t_box, solver], layout=w.Layout(
         grid_template_columns="repeat(3, 300px)")), run, out])
-    bundle = panel._repr_mimebundle_()
-    # a widget has no meaning in print or plain text: say what it is instead of its repr
-    bundle["text/plain"] = "Interactive explorer (run the notebook to use it)."
-    bundle["text/markdown"] = "*Interactive explorer: run this notebook in Jupyter to use it.*"
-    display(bundle, raw=True)
-    # The first plot goes to the cell's own output, not into the Output widget: it then shows in
-    # the static page, and an executor with no front end never waits on the widget's messages.
-    run_and_plot()
+    display(live_bundle(panel), raw=True)
     return panel
+
+
+#: what a page or a PDF shows in place of a live explorer (it has no kernel to run it)
+LIVE_NOTE = ("The live explorer (every parameter and initial condition, any value, a Run button) "
+             "needs a running kernel: open this notebook with `make lab`.")
+
+
+def live_bundle(panel) -> dict:
+    """``panel``'s display data with a short note for every static view (the site, the PDF, plain
+    text) in place of a widget that cannot run there. Jupyter shows the widget (its view is
+    preferred over the note); the site's build drops widget views, so its page shows the note.
+    Nothing is run at display: in Jupyter, "Run" draws the plots."""
+    bundle = panel._repr_mimebundle_()
+    plain = LIVE_NOTE.replace("`", "")
+    bundle["text/plain"] = plain
+    bundle["text/markdown"] = f"*{LIVE_NOTE}*"
+    bundle["text/html"] = ("<p class=\"eme121-live-note\"><em>" + plain.replace(
+        "make lab", "<code>make lab</code>") + "</em></p>")
+    return bundle

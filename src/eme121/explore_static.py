@@ -1,0 +1,524 @@
+"""Offline explorers for the static site: a chapter's main sliders over a grid precomputed by the
+engine's sweep, shown as bokeh plots whose CustomJS callbacks switch the plotted arrays when a
+slider moves. No kernel and no network: BokehJS is served from the site (see
+``eme121.sphinxext.explorer``), the data are in the page.
+
+``offline_explorer(model)`` looks the chapter's choice up in :data:`SPECS` (keyed by model id),
+runs the grid (``sweep``: one call, compiled, parallel; ``simulate`` per point only for a model
+with input switches, which ``sweep`` refuses) and returns an object that is the explorer's HTML
+on the site and one sentence in the PDF.
+
+The page contract (driven by the site's real-browser test): the explorer's root element has class
+``eme121-explorer`` and ``data-explorer="<id>"``; ``window.eme121Explorers[id]`` has
+``sliders()`` (the slider names), ``move(name, steps)`` (moves that slider by whole steps, as a
+user would: the bokeh widget's value changes and its callback fires), ``signature()`` (a string
+that changes whenever the plotted data change) and ``ready()`` (true once bokeh has drawn it).
+"""
+from __future__ import annotations
+
+import base64
+import html
+import json
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import ParameterError
+
+DEG = math.pi / 180.0  # one degree in rad: a slider or axis in degrees
+MPH = 0.44704  # one mile per hour in m/s
+FT = 0.3048  # one foot in m
+RPM_PER_RAD_S = 30.0 / math.pi
+
+#: at most this many samples per plotted series (the sweep's time grid)
+MAX_POINTS = 401
+#: a page's explorer data stay well under 1 MB
+MAX_DATA_BYTES = 600_000
+
+
+@dataclass(frozen=True)
+class Slider:
+    """One slider: a parameter or initial condition of the model (``name`` as in ``param_info``
+    or ``initial_info``), its ``values`` in the unit shown (``unit``), ``scale`` SI units per
+    shown unit (``DEG`` for degrees), the value shown first (``default``, one of ``values``)."""
+
+    name: str
+    values: tuple
+    unit: str = ""
+    scale: float = 1.0
+    default: float | None = None
+    label: str | None = None
+
+    def title(self, value) -> str:
+        name = self.label or self.name
+        return f"{name} = {_fmt(value)}{' ' + self.unit if self.unit else ''}"
+
+
+@dataclass(frozen=True)
+class Series:
+    """A plotted quantity: a state, an output or ``t``, shown as ``label`` (with its unit), its SI
+    value divided by ``scale`` (``DEG`` to show an angle in degrees)."""
+
+    name: str
+    label: str
+    scale: float = 1.0
+
+
+@dataclass(frozen=True)
+class Spec:
+    """One chapter's offline explorer: 1-3 sliders, the plots (pairs of series, x then y),
+    the simulated time and the number of samples per run."""
+
+    model_id: str
+    sliders: tuple
+    plots: tuple
+    t_end: float
+    n_points: int = 201
+    note: str = ""
+    fixed: dict = field(default_factory=dict)  # other parameters/initial values (SI), if any
+
+
+T = Series("t", "t (s)")
+
+
+def _deg(name, label):
+    return Series(name, f"{label} (deg)", DEG)
+
+
+def _si(name, label, unit):
+    return Series(name, f"{label} ({unit})" if unit else label)
+
+
+#: every chapter's offline explorer, keyed by model id: the parameters that matter in that
+#: chapter, a handful of values each, in the chapter's units (angles in degrees)
+SPECS = {s.model_id: s for s in [
+    Spec("midterm_p1",
+         (Slider("theta0", (5, 10, 20, 30, 45), "deg", DEG, 5, "θ(0)"),
+          Slider("phi0", (-30, -15, 0, 15, 30), "deg", DEG, 0, "φ(0)"),
+          Slider("m", (0.1, 0.25, 0.5, 1.0), "kg", default=0.25)),
+         ((T, _deg("theta", "θ")), (T, _deg("phi", "φ")), (T, _si("N", "N", "N"))), 0.6,
+         note="a run stops where the guide's normal force N would turn negative (lift-off)"),
+    Spec("midterm_p2",
+         (Slider("tau0", (1, 2, 3, 5, 8), "N m", default=3, label="τ0"),
+          Slider("t_off", (0.5, 1, 2, 3), "s", default=2),
+          Slider("k", (200, 400, 800), "N/m", default=400)),
+         ((T, _si("theta_dot", "θ'", "rad/s")), (T, _si("x", "x", "m")),
+          (T, _si("friction_ratio", "|F_f|/(μN)", "")),), 6.0,
+         note="a run stops where the cylinder would slip"),
+    Spec("final_p1",
+         (Slider("Omega", (6, 8, 10, 10.49, 12, 14), "rad/s", default=10, label="Ω"),
+          Slider("n_cycles", (2, 4, 8), "", default=4, label="periods"),
+          Slider("F0", (250, 500, 1000), "N", default=500)),
+         ((T, _deg("theta", "θ")), (T, _si("x", "x", "m")), (T, _si("T", "T", "N"))), 8.0),
+    Spec("final_p3",
+         (Slider("U0", (-1, -0.5, 0.5, 1, 2), "m/s", default=1),
+          Slider("b", (0.2, 0.35, 0.5), "m", default=0.35),
+          Slider("r0", (0.02, 0.05, 0.1, 0.2), "rad/s", default=0.05, label="r(0)")),
+         ((_si("X", "X", "m"), _si("Y", "Y", "m")), (T, _si("r", "r", "rad/s"))), 2.5),
+    Spec("final_p4",
+         (Slider("omega0", (0.5, 1, 2, 4, 8), "rad/s", default=2, label="ω0"),
+          Slider("L", (0.15, 0.3, 0.45), "m", default=0.3),
+          Slider("R", (0.05, 0.1, 0.15), "m", default=0.1)),
+         ((T, _deg("psi", "ψ")), (T, _deg("phi", "φ")), (T, _si("normal", "normal force", "N"))),
+         math.pi),
+    Spec("hw_p1",
+         (Slider("F0", (0, 4, 8, 16, 24), "N", default=8),
+          Slider("t_off", (0.25, 0.5, 1), "s", default=0.5),
+          Slider("k", (25, 50, 100), "N/m", default=50)),
+         ((T, _si("x", "x", "m")), (T, _deg("theta", "θ")), (T, _si("N", "N", "N"))), 8.0),
+    Spec("hw_p2",
+         (Slider("F0", (0, 5, 10, 20), "N", default=10),
+          Slider("t_off", (0.25, 0.5, 1), "s", default=0.5),
+          Slider("k", (50, 100, 200), "N/m", default=100)),
+         ((T, _deg("theta", "θ")), (T, _si("x", "x", "m")), (T, _si("N", "N", "N"))), 10.0),
+    Spec("hw_p3",
+         (Slider("Omega", (2, 3, 3.81, 4, 5, 6), "rad/s", default=4, label="Ω"),
+          Slider("n_cycles", (1, 3, 6), "", default=3, label="periods"),
+          Slider("F0", (10, 20, 40), "N", default=20)),
+         ((T, _deg("theta", "θ")), (T, _si("r", "r", "m")), (T, _si("x", "x", "m"))), 10.0),
+    Spec("hw_p4",
+         (Slider("s", (0, 0.5, 1, 1.5), "", default=1),
+          Slider("F0", (0, 15, 30), "N", default=15),
+          Slider("Omega", (4, 8, 12), "rad/s", default=8, label="Ω")),
+         ((T, _deg("theta", "θ")), (T, _si("x", "x", "m")), (T, _si("T", "T", "N"))), 5.0,
+         note="a run stops where the block leaves its guide (|x| = 2 m)"),
+    Spec("hw_p5",
+         (Slider("F0", (10, 20, 40, 60), "N", default=20),
+          Slider("t_f", (0.25, 0.5, 1), "s", default=1),
+          Slider("mu", (0.1, 0.3, 0.6), "", default=0.3, label="μ")),
+         ((T, _si("x_rel", "x_rel", "m")), (T, _si("x_dot", "x'", "m/s")),
+          (T, _si("friction_ratio", "|F_f|/(μN)", ""))), 5.0,
+         note="a run stops where the cylinder would slip"),
+    Spec("hw_7_2e",
+         (Slider("I_2", (0.09, 0.1, 0.11, 0.12, 0.14, 0.16), "kg m^2", default=0.1, label="I₂"),
+          Slider("q0", (0.01, 0.1, 1), "rad/s", default=0.1, label="q(0)"),
+          Slider("p0", (5, 10, 20), "rad/s", default=10, label="p(0)")),
+         ((T, _si("p", "p", "rad/s")), (T, _si("q", "q", "rad/s")), (T, _si("r", "r", "rad/s"))),
+         6.0, n_points=301),
+    Spec("lab1",
+         (Slider("f", (0.5, 1, 2), "Hz", default=1),
+          Slider("theta0", (10, 30, 45, 55, 80), "deg", DEG, 45, "θ(0)"),
+          Slider("r0", (1, 1.5, 2), "m", default=1, label="r(0)")),
+         ((T, _deg("theta", "θ")), (T, _si("r", "r", "m")), (_deg("theta", "θ"), _si("r", "r", "m"))),
+         10.0, n_points=401),
+    Spec("lab2",
+         (Slider("omega_des", (1, 3.142, 5.655, 8), "rad/s", default=3.142, label="ω_des"),
+          Slider("K_p", (0, 5, 10, 20), "N m s/rad", default=10),
+          Slider("f_n", (0.5, 1, 2), "Hz", default=1)),
+         ((T, _si("y", "y", "m")), (T, _si("theta_dot", "θ'", "rad/s")), (T, _si("tau", "τ", "N m"))),
+         10.0, n_points=301, note="a run stops where the mass leaves the disk"),
+    Spec("lab3",
+         (Slider("tau0", (3, 7, 12), "N m", default=7, label="τ0"),
+          Slider("zeta", (0.1, 0.2, 0.5, 0.9), "", default=0.2, label="ζ"),
+          Slider("f_n", (10, 30, 100), "Hz", default=10)),
+         ((T, _si("rpm", "speed", "rpm")), (T, _si("delta", "δ", "m")),
+          (T, _si("F_piston", "F_piston", "N")), (T, _si("a_g", "a_g", "m/s^2"))), 1.0,
+         n_points=301),
+    Spec("lab4_nonlinear",
+         (Slider("k_u", (0.5, 0.9, 1.0, 1.1), "", default=0.9, label="k_u"),
+          Slider("U", (10, 20, 40, 60), "mph", MPH, 20),
+          Slider("delta0", (0.5, 1, 2), "deg", DEG, 1, "δ0")),
+         ((Series("X", "X (ft)", FT), Series("Y", "Y (ft)", FT)), (T, _deg("r", "yaw rate r")),
+          (T, _deg("alpha_f", "front slip angle"))), 30.0, n_points=301,
+         note="a run stops where a slip angle passes 15 deg (the linear tire law's limit)"),
+    Spec("lab5_slip",
+         (Slider("U", (10, 20, 22.5, 30, 40), "m/s", default=22.5),
+          Slider("gain", (0.8, 1.0, 1.2), "", default=0.8),
+          Slider("f", (0.5, 1, 2), "Hz", default=2)),
+         ((T, _si("r", "r", "rad/s")), (T, _deg("theta", "θ")), (T, _si("delta", "δ", "m"))),
+         20.0, n_points=301),
+    Spec("lab5_noslip",
+         (Slider("U", (10, 20, 22.5, 30, 40), "m/s", default=22.5),
+          Slider("gain", (0.8, 1.0, 1.2), "", default=0.8),
+          Slider("f", (0.5, 1, 2), "Hz", default=2)),
+         ((T, _si("r", "r", "rad/s")), (T, _deg("theta", "θ")), (T, _si("delta", "δ", "m"))),
+         20.0, n_points=301),
+]}
+
+
+# --- the grid ------------------------------------------------------------------------------------
+
+@dataclass
+class Grid:
+    """The runs of a spec: ``series[name]`` has shape ``shape + (n_times,)`` (SI, NaN after a run
+    stopped), ``status`` one string per run, over the sliders' values (C order, first slider
+    slowest)."""
+
+    spec: Spec
+    t: np.ndarray
+    shape: tuple
+    series: dict
+    status: np.ndarray
+
+
+def check_spec(model, spec: Spec):
+    """Raise one ParameterError naming the first thing wrong with ``spec`` for ``model``."""
+    names = {**model.param_info, **model.initial_info}
+    if not 1 <= len(spec.sliders) <= 3:
+        raise ParameterError(f"{spec.model_id}: an offline explorer has 1 to 3 sliders, got "
+                             f"{len(spec.sliders)}")
+    seen = set()
+    for s in spec.sliders:
+        if s.name not in names:
+            raise ParameterError(f"{spec.model_id}: slider {s.name!r} is not a parameter or initial "
+                                 f"condition; valid: {', '.join(names)}")
+        if s.name in seen:
+            raise ParameterError(f"{spec.model_id}: slider {s.name!r} is given twice")
+        seen.add(s.name)
+        values = np.asarray(s.values, float)
+        if values.ndim != 1 or values.size < 2 or not np.all(np.diff(values) > 0):
+            raise ParameterError(f"{spec.model_id}: slider {s.name!r} needs 2 or more increasing "
+                                 f"values, got {s.values!r}")
+        if s.default is not None and not np.any(np.isclose(values, s.default)):
+            raise ParameterError(f"{spec.model_id}: slider {s.name!r} default {s.default!r} is not "
+                                 f"one of its values {s.values!r}")
+        p = names[s.name]
+        for v in values:
+            try:
+                p.check(v * s.scale)
+            except ParameterError as err:
+                raise ParameterError(f"{spec.model_id}: slider {s.name!r} value {_fmt(v)}"
+                                     f"{' ' + s.unit if s.unit else ''}: {err}") from None
+    known = {"t", *model.states, *model.output_names}
+    for pair in spec.plots:
+        for series in pair:
+            if series.name not in known:
+                raise ParameterError(f"{spec.model_id}: plotted {series.name!r} is not t, a state "
+                                     f"or an output; valid: {', '.join(sorted(known))}")
+    if not (isinstance(spec.n_points, int) and 2 <= spec.n_points <= MAX_POINTS):
+        raise ParameterError(f"{spec.model_id}: n_points must be an integer in [2, {MAX_POINTS}], "
+                             f"got {spec.n_points!r}")
+
+
+def run_grid(model, spec: Spec | None = None) -> Grid:
+    """Every combination of the sliders' values, run by ``sweep`` in one call (by ``simulate``
+    per point for a model with input switches)."""
+    spec = spec or spec_for(model.id)
+    check_spec(model, spec)
+    axes = [np.asarray(s.values, float) * s.scale for s in spec.sliders]
+    mesh = np.meshgrid(*axes, indexing="ij")
+    params = {k: v for k, v in spec.fixed.items() if k in model.param_info}
+    initial = {k: v for k, v in spec.fixed.items() if k not in model.param_info}
+    for s, values in zip(spec.sliders, mesh):
+        (params if s.name in model.param_info else initial)[s.name] = values
+    names = sorted({s.name for pair in spec.plots for s in pair} - {"t"})
+    shape = mesh[0].shape
+    if model.switches:
+        return _grid_by_simulate(model, spec, params, initial, names, shape)
+    from .sweep import sweep
+
+    result = sweep(model, spec.t_end, params=params, initial=initial, n_points=spec.n_points)
+    series = {n: np.asarray(result[n], float) for n in names}
+    return Grid(spec, result.t, shape, series, np.asarray(result.status, dtype=object))
+
+
+def _grid_by_simulate(model, spec, params, initial, names, shape):
+    # sweep refuses input switches (each run would change parameters at its own time)
+    from .simulate import simulate
+
+    t = np.linspace(0.0, spec.t_end, spec.n_points)
+    series = {n: np.full(shape + (t.size,), np.nan) for n in names}
+    status = np.empty(shape, dtype=object)
+    for index in np.ndindex(shape):
+        p = {k: float(np.broadcast_to(v, shape)[index]) for k, v in params.items()}
+        y0 = {k: float(np.broadcast_to(v, shape)[index]) for k, v in initial.items()}
+        run = simulate(model, spec.t_end, params=p, initial=y0, on_limit="stop", t_eval=t)
+        status[index] = run.status
+        for n in names:
+            values = np.asarray(run[n], float)
+            series[n][index][:values.size] = values
+    return Grid(spec, t, shape, series, status)
+
+
+def spec_for(model_id) -> Spec:
+    try:
+        return SPECS[model_id]
+    except KeyError:
+        raise ParameterError(f"no offline explorer for model {model_id!r}; models with one: "
+                             f"{', '.join(SPECS)}") from None
+
+
+# --- the page's data -----------------------------------------------------------------------------
+
+def _b64(values) -> str:
+    return base64.b64encode(np.ascontiguousarray(values, dtype="<f4").tobytes()).decode("ascii")
+
+
+def decode(text) -> np.ndarray:
+    """An array as the page holds it (base64 of little-endian float32)."""
+    return np.frombuffer(base64.b64decode(text), dtype="<f4")
+
+
+def grid_data(grid: Grid) -> dict:
+    """What the page holds: the sliders, the plots, the shared time samples and, per grid point
+    (C order over the sliders), its status, its sample count (a run that stopped is cut there)
+    and each plotted series as float32 in the unit shown."""
+    spec = grid.spec
+    scales = {s.name: s.scale for pair in spec.plots for s in pair}
+    points = []
+    for index in np.ndindex(grid.shape):
+        finite = np.ones(grid.t.size, bool)
+        for n in grid.series:
+            finite &= np.isfinite(grid.series[n][index])
+        n_ok = int(np.argmin(finite)) if not finite.all() else grid.t.size
+        points.append({"n": n_ok, "status": str(grid.status[index]),
+                       "arrays": {n: _b64(grid.series[n][index][:n_ok] / scales[n])
+                                  for n in grid.series}})
+    defaults = [_default_index(s) for s in spec.sliders]
+    return {
+        "id": spec.model_id,
+        "sliders": [{"name": s.name, "values": [float(v) for v in s.values],
+                     "titles": [s.title(v) for v in s.values], "default": d}
+                    for s, d in zip(spec.sliders, defaults)],
+        "plots": [[a.name, b.name] for a, b in spec.plots],
+        "t": _b64(grid.t),
+        "points": points,
+    }
+
+
+def _default_index(s: Slider) -> int:
+    values = np.asarray(s.values, float)
+    if s.default is None:
+        return len(values) // 2
+    return int(np.argmin(np.abs(values - s.default)))
+
+
+# --- the bokeh document and the page's HTML ---------------------------------------------------------
+
+def bokeh_item(spec: Spec, data: dict) -> dict:
+    """The bokeh document (``json_item``): one figure per plot, one index slider per parameter
+    (its title shows the value and unit), a status line; each slider's CustomJS switches the
+    sources to the grid point the sliders select."""
+    from bokeh.embed import json_item
+    from bokeh.layouts import column, gridplot
+    from bokeh.models import ColumnDataSource, CustomJS, Div, Slider as BokehSlider
+    from bokeh.plotting import figure
+
+    ident = spec.model_id
+    flat = _flat_index([s["default"] for s in data["sliders"]], data)
+    point = data["points"][flat]
+    t = decode(data["t"])[:point["n"]]
+    sources, figures = [], []
+    for i, (xs, ys) in enumerate(spec.plots):
+        x = t if xs.name == "t" else decode(point["arrays"][xs.name])
+        y = decode(point["arrays"][ys.name])
+        src = ColumnDataSource({"x": x, "y": y}, name=f"{ident}:source:{i}")
+        fig = figure(height=230, sizing_mode="stretch_width", x_axis_label=xs.label,
+                     y_axis_label=ys.label, tools="pan,wheel_zoom,box_zoom,reset,save",
+                     name=f"{ident}:figure:{i}")
+        fig.line("x", "y", source=src, line_width=2)
+        fig.toolbar.logo = None  # the logo links to bokeh.org: nothing on the page leaves the site
+        sources.append(src)
+        figures.append(fig)
+    status = Div(text=_status_text(point["status"]), name=f"{ident}:status")
+    sliders = [BokehSlider(start=0, end=len(s["values"]) - 1, step=1, value=s["default"],
+                           title=s["titles"][s["default"]], show_value=False,
+                           sizing_mode="stretch_width", name=f"{ident}:slider:{s['name']}")
+               for s in data["sliders"]]
+    callback = CustomJS(args={"sliders": sliders, "sources": sources, "status": status},
+                        code=_CALLBACK.replace("__ID__", json.dumps(ident)))
+    for s in sliders:
+        s.js_on_change("value", callback)
+    grid = gridplot(figures, ncols=2 if len(figures) > 1 else 1, sizing_mode="stretch_width",
+                    toolbar_location="right")
+    layout = column([*sliders, status, grid], sizing_mode="stretch_width")
+    return json_item(layout)
+
+
+def _flat_index(indices, data):
+    flat = 0
+    for i, s in zip(indices, data["sliders"]):
+        flat = flat * len(s["values"]) + int(i)
+    return flat
+
+
+def _status_text(status):
+    return ("run completed" if status == "completed"
+            else f"run stopped early: {html.escape(status)} (the curves end there)")
+
+
+# the sliders' callback: the grid point the sliders select, its arrays decoded once and cached
+_CALLBACK = r"""
+const E = window.eme121Explorers[__ID__];
+let flat = 0;
+for (let i = 0; i < sliders.length; i++) {
+  const s = E.data.sliders[i];
+  const k = Math.round(sliders[i].value);
+  sliders[i].title = s.titles[k];
+  flat = flat * s.values.length + k;
+}
+const p = E.point(flat);
+E.data.plots.forEach((pair, i) => {
+  const x = pair[0] === "t" ? E.t.subarray(0, p.n) : p.arrays[pair[0]];
+  sources[i].data = {x: x, y: p.arrays[pair[1]]};
+});
+status.text = p.status === "completed" ? "run completed"
+  : "run stopped early: " + p.status + " (the curves end there)";
+E.flat = flat;
+"""
+
+# the page's side: decode the data, embed the bokeh document, register the test contract
+_LOADER = r"""
+(function () {
+  const id = __ID__;
+  const root = document.querySelector('.eme121-explorer[data-explorer="' + id + '"]');
+  const data = JSON.parse(root.querySelector('script.eme121-explorer-data').textContent);
+  const item = JSON.parse(root.querySelector('script.eme121-explorer-doc').textContent);
+  const b64 = s => { const b = atob(s), u = new Uint8Array(b.length);
+    for (let i = 0; i < b.length; i++) u[i] = b.charCodeAt(i);
+    return new Float32Array(u.buffer); };
+  const cache = {};
+  let doc = null;
+  const model = name => doc && doc.get_model_by_name(id + ":" + name);
+  const E = {
+    data: data, t: b64(data.t), flat: null,
+    point(k) { if (!cache[k]) { const p = data.points[k], a = {};
+        for (const n in p.arrays) a[n] = b64(p.arrays[n]);
+        cache[k] = {n: p.n, status: p.status, arrays: a}; }
+      return cache[k]; },
+    sliders() { return data.sliders.map(s => s.name); },
+    ready() { return doc !== null; },
+    move(name, steps) {
+      const s = model("slider:" + name);
+      if (!s) throw new Error(doc ? "explorer " + id + " has no slider " + name +
+        "; sliders: " + E.sliders().join(", ") : "explorer " + id + " is not drawn yet");
+      s.value = Math.min(s.end, Math.max(s.start, Math.round(s.value) + Math.round(steps)));
+      return s.value;
+    },
+    signature() {
+      if (!doc) return "";
+      return data.plots.map((_, i) => { const d = model("source:" + i).data;
+        let sum = 0; for (const v of d.y) sum += v;
+        return d.y.length + ":" + sum.toPrecision(8); }).join("|");
+    },
+  };
+  window.eme121Explorers = window.eme121Explorers || {};
+  window.eme121Explorers[id] = E;
+  const note = root.querySelector('.eme121-explorer-note');
+  if (!window.Bokeh) { note.textContent = "This explorer needs the site's BokehJS (build the "
+    + "book); in Jupyter use the live explorer (make lab)."; return; }
+  Bokeh.embed.embed_item(item, root.querySelector('.eme121-explorer-plot').id).then(() => {
+    doc = Bokeh.documents.find(d => d.get_model_by_name(id + ":status")) || null;
+    note.remove();
+    root.setAttribute("data-ready", "1");
+  });
+})();
+"""
+
+
+class OfflineExplorer:
+    """The explorer's HTML on the site (``_repr_html_``), one sentence in the PDF and in plain
+    text (as ``book.WebOnly``); ``data`` and ``grid`` for tests."""
+
+    def __init__(self, model, spec: Spec | None = None):
+        self.spec = spec or spec_for(model.id)
+        self.grid = run_grid(model, self.spec)
+        self.data = grid_data(self.grid)
+        self.payload = json.dumps(self.data, separators=(",", ":"))
+        if len(self.payload) > MAX_DATA_BYTES:
+            raise ParameterError(f"{self.spec.model_id}: the explorer's data are "
+                                 f"{len(self.payload)} bytes, over {MAX_DATA_BYTES}: fewer values "
+                                 f"or samples")
+        self.item = bokeh_item(self.spec, self.data)
+        names = ", ".join(f"{s.label or s.name} ({', '.join(_fmt(v) for v in s.values)}"
+                          f"{' ' + s.unit if s.unit else ''})" for s in self.spec.sliders)
+        self.note = (f"The web edition has an offline explorer here: sliders for {names}, "
+                     f"over {int(np.prod(self.grid.shape))} precomputed runs.")
+
+    def html(self) -> str:
+        ident = html.escape(self.spec.model_id, quote=True)
+        # "</" cannot end the script early: JSON has none outside strings, and bokeh's escapes it
+        doc = json.dumps(self.item, separators=(",", ":")).replace("</", "<\\/")
+        note = self.spec.note and f" ({html.escape(self.spec.note)})"
+        payload = self.payload.replace("</", "<\\/")
+        plot_id = f"eme121-explorer-plot-{ident}"
+        return (
+            f'<div class="eme121-explorer" data-explorer="{ident}">'
+            f'<p class="eme121-explorer-caption"><em>Offline explorer: move a slider to switch '
+            f'to another of {int(np.prod(self.grid.shape))} precomputed runs{note}.</em></p>'
+            f'<p class="eme121-explorer-note">Loading the explorer…</p>'
+            f'<div class="eme121-explorer-plot" id="{plot_id}"></div>'
+            f'<script type="application/json" class="eme121-explorer-data">'
+            f'{payload}</script>'
+            f'<script type="application/json" class="eme121-explorer-doc">{doc}</script>'
+            f'<script>{_LOADER.replace("__ID__", json.dumps(self.spec.model_id))}</script>'
+            f'</div>')
+
+    def _repr_html_(self):
+        return self.html()
+
+    def _repr_markdown_(self):
+        return f"*{self.note}*"
+
+    def __repr__(self):
+        return self.note
+
+
+def offline_explorer(model, spec: Spec | None = None) -> OfflineExplorer:
+    """The chapter's offline explorer (its spec from :data:`SPECS` unless given)."""
+    return OfflineExplorer(model, spec)
+
+
+def _fmt(x) -> str:
+    return f"{float(x):g}"

@@ -1,0 +1,165 @@
+"""The offline explorers: the precomputed grid is the engine's runs, the page holds every grid
+point's arrays and nothing from the internet, a bad spec is one clear error, and the Sphinx
+extension serves BokehJS only to the pages that need it."""
+import json
+import math
+import re
+
+import numpy as np
+import pytest
+
+from eme121 import explore_static as es
+from eme121 import models
+from eme121.errors import ParameterError
+from eme121.simulate import simulate
+from eme121.sphinxext import explorer as ext
+
+SMALL = es.Spec("lab1",
+                (es.Slider("f", (0.5, 1.0), "Hz", default=1.0),
+                 es.Slider("theta0", (10, 55), "deg", es.DEG, 55)),
+                ((es.T, es.Series("theta", "θ (deg)", es.DEG)),
+                 (es.Series("theta", "θ (deg)", es.DEG), es.Series("r", "r (m)"))),
+                4.0, n_points=101)
+
+
+@pytest.fixture(scope="module")
+def lab1():
+    return models.get("lab1")
+
+
+@pytest.fixture(scope="module")
+def explorer(lab1):
+    return es.offline_explorer(lab1, SMALL)
+
+
+def test_grid_is_the_engines_runs(lab1, explorer):
+    grid = explorer.grid
+    assert grid.shape == (2, 2)
+    for (i, j) in [(0, 0), (1, 1), (0, 1)]:
+        f, theta0 = SMALL.sliders[0].values[i], SMALL.sliders[1].values[j]
+        run = simulate(lab1, SMALL.t_end, params={"f": f},
+                       initial={"theta0": math.radians(theta0)}, t_eval=grid.t, on_limit="stop")
+        assert run.status == grid.status[i, j] == "completed"
+        for name in ("theta", "r"):
+            np.testing.assert_allclose(grid.series[name][i, j], run[name], rtol=0, atol=1e-6)
+
+
+def test_page_data_hold_every_point_in_the_units_shown(explorer):
+    data = json.loads(explorer.payload)
+    assert len(data["points"]) == 4
+    t = es.decode(data["t"])
+    np.testing.assert_allclose(t, explorer.grid.t, rtol=1e-6)
+    for flat, index in enumerate(np.ndindex(explorer.grid.shape)):
+        point = data["points"][flat]
+        assert set(point["arrays"]) == {"theta", "r"}
+        assert point["n"] == t.size
+        theta = es.decode(point["arrays"]["theta"])
+        assert theta.dtype == np.float32 and theta.size == point["n"]
+        # float32 in degrees, the chapter's unit
+        np.testing.assert_allclose(theta, np.degrees(explorer.grid.series["theta"][index]),
+                                   rtol=1e-6, atol=1e-5)
+    assert [s["name"] for s in data["sliders"]] == ["f", "theta0"]
+    assert data["sliders"][1]["titles"] == ["θ(0) = 10 deg", "θ(0) = 55 deg"]
+    assert [s["default"] for s in data["sliders"]] == [1, 1]
+
+
+def test_a_stopped_run_is_cut_where_it_stopped():
+    m = models.get("midterm_p1")
+    spec = es.Spec("midterm_p1", (es.Slider("theta0", (5, 45), "deg", es.DEG, 5),),
+                   ((es.T, es.Series("N", "N (N)")),), 0.6, n_points=61)
+    e = es.offline_explorer(m, spec)
+    statuses = [p["status"] for p in e.data["points"]]
+    assert "completed" in statuses or any(s.startswith("condition:") for s in statuses)
+    for p, index in zip(e.data["points"], np.ndindex(e.grid.shape)):
+        finite = np.isfinite(e.grid.series["N"][index])
+        assert p["n"] == int(finite.sum())
+        assert (p["n"] < 61) == (p["status"] != "completed")
+        assert np.all(np.isfinite(es.decode(p["arrays"]["N"])))
+
+
+def test_html_is_offline_and_follows_the_page_contract(explorer):
+    page = explorer._repr_html_()
+    assert not re.search(r"https?://", page)
+    assert 'class="eme121-explorer" data-explorer="lab1"' in page
+    for name in ("sliders()", "move(name, steps)", "signature()", "ready()"):
+        assert name in page
+    # the bokeh document: one slider per spec slider (named for the page's move()), CustomJS on each
+    doc = json.dumps(explorer.item)
+    assert "lab1:slider:f" in doc and "lab1:slider:theta0" in doc
+    assert doc.count('"CustomJS"') >= 1 and "lab1:source:1" in doc
+    # the data are inside the page, and nothing ends their script early
+    assert page.count("</script>") == 3
+    # PDF and plain text: one sentence naming the sliders
+    assert "offline explorer" in explorer._repr_markdown_()
+    assert "f (0.5, 1 Hz)" in repr(explorer)
+
+
+def test_data_are_float32_and_small(explorer):
+    assert len(explorer.payload) < 50_000
+
+
+@pytest.mark.parametrize("spec, words", [
+    (es.Spec("lab1", (es.Slider("nope", (1, 2)),), ((es.T, es.T),), 1.0),
+     ["'nope'", "not a parameter or initial condition", "valid: m, f"]),
+    (es.Spec("lab1", (es.Slider("f", (1, 1e5), "Hz"),), ((es.T, es.T),), 1.0),
+     ["'f'", "100000 Hz", "(0, 10000] Hz"]),
+    (es.Spec("lab1", (es.Slider("theta0", (10, 200), "deg", es.DEG),), ((es.T, es.T),), 1.0),
+     ["'theta0'", "200 deg", "[-3.14159, 3.14159] rad"]),
+    (es.Spec("lab1", (es.Slider("f", (2, 1), "Hz"),), ((es.T, es.T),), 1.0),
+     ["'f'", "2 or more increasing values"]),
+    (es.Spec("lab1", (es.Slider("f", (1, 2), "Hz", default=3),), ((es.T, es.T),), 1.0),
+     ["'f'", "default 3", "not one of its values"]),
+    (es.Spec("lab1", (es.Slider("f", (1, 2)),), ((es.T, es.Series("zz", "zz")),), 1.0),
+     ["'zz'", "not t, a state or an output"]),
+    (es.Spec("lab1", (), ((es.T, es.T),), 1.0), ["1 to 3 sliders"]),
+])
+def test_a_bad_spec_is_one_clear_error(lab1, spec, words):
+    with pytest.raises(ParameterError) as err:
+        es.offline_explorer(lab1, spec)
+    for w in words:
+        assert w in str(err.value)
+
+
+def test_an_unknown_model_names_the_ones_with_an_explorer():
+    with pytest.raises(ParameterError, match="no offline explorer for model 'vector_rate'.*lab1"):
+        es.spec_for("vector_rate")
+
+
+@pytest.mark.parametrize("model_id", sorted(es.SPECS))
+def test_every_chapters_spec_is_valid(model_id):
+    spec = es.SPECS[model_id]
+    m = models.get(model_id)
+    es.check_spec(m, spec)
+    runs = int(np.prod([len(s.values) for s in spec.sliders]))
+    n_series = len({s.name for pair in spec.plots for s in pair} - {"t"})
+    # base64 float32 is 16/3 bytes a sample: the page's data stay well under 1 MB
+    assert runs * n_series * spec.n_points * 16 / 3 < es.MAX_DATA_BYTES
+    assert not m.switches or model_id in ("lab3",)
+
+
+# --- the Sphinx extension -------------------------------------------------------------------------
+
+class FakeApp:
+    def __init__(self):
+        self.js = []
+
+    def add_js_file(self, name, **kw):
+        self.js.append(name)
+
+
+def test_bokehjs_comes_from_the_installed_package():
+    import bokeh
+
+    files = ext.bokeh_files()
+    assert [f.name for f in files] == ["bokeh.min.js", "bokeh-widgets.min.js"]
+    assert all(f.stat().st_size > 100_000 for f in files)
+    assert ext.static_names() == [f"eme121-bokeh/bokeh-{bokeh.__version__}.min.js",
+                                  f"eme121-bokeh/bokeh-widgets-{bokeh.__version__}.min.js"]
+
+
+def test_bokehjs_only_on_pages_with_an_explorer(explorer):
+    app = FakeApp()
+    ext._add_to_explorer_pages(app, "book/x", "page.html", {"body": "<p>no explorer</p>"}, None)
+    assert app.js == []
+    ext._add_to_explorer_pages(app, "book/y", "page.html", {"body": explorer.html()}, None)
+    assert app.js == ext.static_names()
