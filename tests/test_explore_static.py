@@ -16,7 +16,7 @@ from eme121.sphinxext import explorer as ext
 
 SMALL = es.Spec("lab1",
                 (es.Slider("f", (0.5, 1.0), "Hz", default=1.0),
-                 es.Slider("theta0", (10, 55), "deg", es.DEG, 55)),
+                 es.Slider("theta0", (10, 55), "deg", es.DEG, 55, "θ(0)")),
                 ((es.T, es.Series("theta", "θ (deg)", es.DEG)),
                  (es.Series("theta", "θ (deg)", es.DEG), es.Series("r", "r (m)"))),
                 4.0, n_points=101)

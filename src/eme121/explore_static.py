@@ -138,7 +138,7 @@ SPECS = {s.model_id: s for s in [
           Slider("F0", (10, 20, 40), "N", default=20)),
          ((T, _deg("theta", "θ")), (T, _si("r", "r", "m")), (T, _si("x", "x", "m"))), 10.0),
     Spec("hw_p4",
-         (Slider("s", (0, 0.5, 1, 1.5), "", default=1),
+         (Slider("s", (0.95, 1, 1.05), "", default=1),
           Slider("F0", (0, 15, 30), "N", default=15),
           Slider("Omega", (4, 8, 12), "rad/s", default=8, label="Ω")),
          ((T, _deg("theta", "θ")), (T, _si("x", "x", "m")), (T, _si("T", "T", "N"))), 5.0,
@@ -183,17 +183,17 @@ SPECS = {s.model_id: s for s in [
           (T, _deg("alpha_f", "front slip angle"))), 30.0, n_points=301,
          note="a run stops where a slip angle passes 15 deg (the linear tire law's limit)"),
     Spec("lab5_slip",
-         (Slider("U", (10, 20, 22.5, 30, 40), "m/s", default=22.5),
+         (Slider("U", (10, 22.5, 30, 40), "m/s", default=22.5),
           Slider("gain", (0.8, 1.0, 1.2), "", default=0.8),
           Slider("f", (0.5, 1, 2), "Hz", default=2)),
          ((T, _si("r", "r", "rad/s")), (T, _deg("theta", "θ")), (T, _si("delta", "δ", "m"))),
-         20.0, n_points=301),
+         20.0, n_points=401),
     Spec("lab5_noslip",
-         (Slider("U", (10, 20, 22.5, 30, 40), "m/s", default=22.5),
+         (Slider("U", (10, 22.5, 30, 40), "m/s", default=22.5),
           Slider("gain", (0.8, 1.0, 1.2), "", default=0.8),
           Slider("f", (0.5, 1, 2), "Hz", default=2)),
          ((T, _si("r", "r", "rad/s")), (T, _deg("theta", "θ")), (T, _si("delta", "δ", "m"))),
-         20.0, n_points=301),
+         20.0, n_points=401),
 ]}
 
 
@@ -351,8 +351,9 @@ def bokeh_item(spec: Spec, data: dict) -> dict:
     (its title shows the value and unit), a status line; each slider's CustomJS switches the
     sources to the grid point the sliders select."""
     from bokeh.embed import json_item
-    from bokeh.layouts import column, gridplot
-    from bokeh.models import ColumnDataSource, CustomJS, Div, Slider as BokehSlider
+    from bokeh.layouts import column, gridplot, row
+    from bokeh.models import ColumnDataSource, CustomJS, Div
+    from bokeh.models import Slider as BokehSlider
     from bokeh.plotting import figure
 
     ident = spec.model_id
@@ -382,7 +383,9 @@ def bokeh_item(spec: Spec, data: dict) -> dict:
         s.js_on_change("value", callback)
     grid = gridplot(figures, ncols=2 if len(figures) > 1 else 1, sizing_mode="stretch_width",
                     toolbar_location="right")
-    layout = column([*sliders, status, grid], sizing_mode="stretch_width")
+    # the sliders side by side above the plots, so the plots stay in view while one moves
+    layout = column([row(sliders, sizing_mode="stretch_width"), status, grid],
+                    sizing_mode="stretch_width")
     return json_item(layout)
 
 
