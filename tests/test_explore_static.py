@@ -161,5 +161,5 @@ def test_bokehjs_only_on_pages_with_an_explorer(explorer):
     app = FakeApp()
     ext._add_to_explorer_pages(app, "book/x", "page.html", {"body": "<p>no explorer</p>"}, None)
     assert app.js == []
-    ext._add_to_explorer_pages(app, "book/y", "page.html", {"body": explorer.html()}, None)
+    ext._add_to_explorer_pages(app, "book/y", "page.html", {"body": explorer.html}, None)
     assert app.js == ext.static_names()

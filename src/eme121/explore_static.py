@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .book import WebOnly
 from .errors import ParameterError
 
 DEG = math.pi / 180.0  # one degree in rad: a slider or axis in degrees
@@ -452,8 +453,8 @@ _LOADER = r"""
     signature() {
       if (!doc) return "";
       return data.plots.map((_, i) => { const d = model("source:" + i).data;
-        let sum = 0; for (const v of d.y) sum += v;
-        return d.y.length + ":" + sum.toPrecision(8); }).join("|");
+        let sx = 0, sy = 0; for (const v of d.x) sx += v; for (const v of d.y) sy += v;
+        return d.y.length + ":" + sx.toPrecision(8) + ":" + sy.toPrecision(8); }).join("|");
     },
   };
   window.eme121Explorers = window.eme121Explorers || {};
@@ -470,9 +471,10 @@ _LOADER = r"""
 """
 
 
-class OfflineExplorer:
-    """The explorer's HTML on the site (``_repr_html_``), one sentence in the PDF and in plain
-    text (as ``book.WebOnly``); ``data`` and ``grid`` for tests."""
+class OfflineExplorer(WebOnly):
+    """The explorer's HTML on the site, one sentence in the PDF and in plain text (a
+    ``book.WebOnly``); ``spec``, ``grid``, ``data`` (what the page holds) and ``item`` (the bokeh
+    document) for tests."""
 
     def __init__(self, model, spec: Spec | None = None):
         self.spec = spec or spec_for(model.id)
@@ -486,10 +488,11 @@ class OfflineExplorer:
         self.item = bokeh_item(self.spec, self.data)
         names = ", ".join(f"{s.label or s.name} ({', '.join(_fmt(v) for v in s.values)}"
                           f"{' ' + s.unit if s.unit else ''})" for s in self.spec.sliders)
-        self.note = (f"The web edition has an offline explorer here: sliders for {names}, "
-                     f"over {int(np.prod(self.grid.shape))} precomputed runs.")
+        super().__init__(self._page_html(),
+                         f"The web edition has an offline explorer here: sliders for {names}, "
+                         f"over {int(np.prod(self.grid.shape))} precomputed runs.")
 
-    def html(self) -> str:
+    def _page_html(self) -> str:
         ident = html.escape(self.spec.model_id, quote=True)
         # "</" cannot end the script early: JSON has none outside strings, and bokeh's escapes it
         doc = json.dumps(self.item, separators=(",", ":")).replace("</", "<\\/")
@@ -507,16 +510,6 @@ class OfflineExplorer:
             f'<script type="application/json" class="eme121-explorer-doc">{doc}</script>'
             f'<script>{_LOADER.replace("__ID__", json.dumps(self.spec.model_id))}</script>'
             f'</div>')
-
-    def _repr_html_(self):
-        return self.html()
-
-    def _repr_markdown_(self):
-        return f"*{self.note}*"
-
-    def __repr__(self):
-        return self.note
-
 
 def offline_explorer(model, spec: Spec | None = None) -> OfflineExplorer:
     """The chapter's offline explorer (its spec from :data:`SPECS` unless given)."""
