@@ -91,7 +91,7 @@ def test_html_is_offline_and_follows_the_page_contract(explorer):
     assert page.count("</script>") == 3
     # PDF and plain text: one sentence naming the sliders
     assert "offline explorer" in explorer._repr_markdown_()
-    assert "f (0.5, 1 Hz)" in repr(explorer)
+    assert r"$f$ (0.5, 1 Hz) and $\theta(0)$ (10, 55 deg)" in repr(explorer)
 
 
 def test_data_are_float32_and_small(explorer):

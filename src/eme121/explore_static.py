@@ -486,8 +486,7 @@ class OfflineExplorer(WebOnly):
                                  f"{len(self.payload)} bytes, over {MAX_DATA_BYTES}: fewer values "
                                  f"or samples")
         self.item = bokeh_item(self.spec, self.data)
-        names = ", ".join(f"{s.label or s.name} ({', '.join(_fmt(v) for v in s.values)}"
-                          f"{' ' + s.unit if s.unit else ''})" for s in self.spec.sliders)
+        names = slider_summary(self.spec)
         super().__init__(self._page_html(),
                          f"The web edition has an offline explorer here: sliders for {names}, "
                          f"over {int(np.prod(self.grid.shape))} precomputed runs.")
@@ -510,6 +509,23 @@ class OfflineExplorer(WebOnly):
             f'<script type="application/json" class="eme121-explorer-doc">{doc}</script>'
             f'<script>{_LOADER.replace("__ID__", json.dumps(self.spec.model_id))}</script>'
             f'</div>')
+
+#: the sliders' symbols as the chapters write them (Markdown math in the notes and the PDF)
+TEX = {"theta0": r"\theta(0)", "phi0": r"\phi(0)", "tau0": r"\tau_0", "t_off": r"t_{off}",
+       "Omega": r"\Omega", "n_cycles": r"n_{cycles}", "F0": "F_0", "U0": "U_0", "r0": "r(0)",
+       "omega0": r"\omega_0", "t_f": "t_f", "mu": r"\mu", "I_2": "I_2", "q0": "q(0)",
+       "p0": "p(0)", "omega_des": r"\omega_{des}", "K_p": "K_p", "f_n": "f_n", "zeta": r"\zeta",
+       "k_u": "k_u", "delta0": r"\delta_0", "gain": r"\text{gain}"}
+
+
+def slider_summary(spec: Spec) -> str:
+    """The sliders and their values in Markdown: "$f$ (0.5, 1, 2 Hz) and $\\theta(0)$ (...)"."""
+    parts = []
+    for s in spec.sliders:
+        values = ", ".join(_fmt(v) for v in s.values)
+        parts.append(f"${TEX.get(s.name, s.name)}$ ({values}{' ' + s.unit if s.unit else ''})")
+    return ", ".join(parts[:-1]) + (" and " if len(parts) > 1 else "") + parts[-1]
+
 
 def offline_explorer(model, spec: Spec | None = None) -> OfflineExplorer:
     """The chapter's offline explorer (its spec from :data:`SPECS` unless given)."""
