@@ -285,7 +285,6 @@ def _write_plot(result, path):
     pairs = [("t", s) for s in half] + ([(half[1], half[0])] if len(half) > 1 else [])
     axes = plot_pairs(result, pairs)
     axes[0].figure.suptitle(f"{result.model.id}: {result.model.title}")
-    axes[0].figure.tight_layout()
     axes[0].figure.savefig(path, dpi=120)
 
 

@@ -90,6 +90,7 @@ def explorer(t_end=60.0):
     from IPython.display import display
 
     from .errors import ParameterError, SimulationError
+    from .explore import live_bundle
 
     boxes = {
         "L_ft": w.BoundedFloatText(7.0, min=0.5, max=50.0, description="L (ft)"),
@@ -138,7 +139,4 @@ def explorer(t_end=60.0):
     panel = w.VBox([w.GridBox(list(boxes.values()) + [t_box],
                               layout=w.Layout(grid_template_columns="repeat(3, 300px)")),
                     mode, speed, which, button, out])
-    bundle = panel._repr_mimebundle_()
-    bundle["text/plain"] = "Interactive explorer (run the notebook to use it)."
-    bundle["text/markdown"] = "*Interactive explorer: run this notebook in Jupyter to use it.*"
-    display(bundle, raw=True)
+    display(live_bundle(panel), raw=True)
