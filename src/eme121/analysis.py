@@ -16,9 +16,10 @@ def equilibrium(model: Model, guess, params=None, *, tol=1e-12) -> np.ndarray:
     sol = root(lambda y: bound.rhs(0.0, y), np.asarray(guess, float),
                jac=lambda y: bound.jac(0.0, y), tol=tol)
     # a rate is zero to the round-off of its terms: a stiff spring's k r and k l0 (4e7 m/s^2 for
-    # lab 1 at 1000 Hz) cancel to ~1e-8, so the bar scales with |J| |y|
+    # lab 1 at 1000 Hz) cancel to ~1e-8, so the bar scales with |J| |y|. The residual decides,
+    # not sol.success: hybr reports "no good progress" when it stalls at round-off on the root.
     scale = np.max(np.abs(bound.jac(0.0, sol.x))) * max(np.max(np.abs(sol.x)), 1.0)
-    if not sol.success or np.max(np.abs(bound.rhs(0.0, sol.x))) > max(1e-8, 1e3 * np.finfo(float).eps * scale):
+    if np.max(np.abs(bound.rhs(0.0, sol.x))) > max(1e-8, 1e3 * np.finfo(float).eps * scale):
         raise SimulationError(f"{model.id}: no equilibrium found near {guess}: {sol.message}")
     return sol.x
 
