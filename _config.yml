@@ -48,6 +48,16 @@ sphinx:
     # Markdown outputs (the errata report) are parsed as MyST, so their $math$ renders
     nb_render_markdown_format: myst
     html_show_copyright: false
+    # --- site (issue 11, helper "site"): the static site loads nothing from the internet; the
+    # rest (thebe, theme, favicon, index) is in eme121.sphinxext.site. The ipywidgets explorer
+    # needs a kernel: no widget manager from a CDN (nb_ipywidgets_js), and the html builders
+    # show the explorer's text note instead of the widget view (null drops a mime type).
+    nb_ipywidgets_js: {}
+    nb_mime_priority_overrides:
+      - [html, application/vnd.jupyter.widget-view+json, null]
+      - [dirhtml, application/vnd.jupyter.widget-view+json, null]
+      - [singlehtml, application/vnd.jupyter.widget-view+json, null]
+    # --- end site
     latex_elements:
       papersize: a4paper
       pointsize: 10pt

@@ -1,11 +1,21 @@
 """Helpers the book's notebooks share: where the site's assets go, and how a recording is
-published (written under ``_extra/recordings``, copied to the site root by Sphinx's
-``html_extra_path``, and played by the embedded rerun web viewer)."""
+published (written under ``_extra/recordings`` with a still of the mechanism beside it, copied to
+the site root by Sphinx's ``html_extra_path``, and played by the embedded rerun web viewer once
+the reader asks for it).
+
+Links from a page to those assets are plain relative links: a notebook is executed in its own
+folder, and its page sits at the same place under the site root as the notebook under the
+repository root (``book/04-labs/x.ipynb`` -> ``book/04-labs/x.html``), so the path from the
+working directory up to the repository root is the path from the page up to the site root."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 RECORDINGS = "recordings"
+STILL_INSTANTS = 6        # instants drawn in a recording's still (animate.snapshots)
+STILL_SIZE = 4.0          # inches; saved at STILL_DPI: a ~400 px square, some tens of kB
+STILL_DPI = 100
 
 
 def site_root(start=None) -> Path:
@@ -18,21 +28,53 @@ def site_root(start=None) -> Path:
     raise FileNotFoundError(f"no _config.yml/_toc.yml above {here}: run the notebook inside the repository")
 
 
+def root_prefix(start=None) -> str:
+    """The relative url from the page of the notebook executed in ``start`` (default: the
+    working directory) to the site root: ``"../../"`` for ``book/04-labs/``, ``""`` at the root."""
+    here = Path(start or Path.cwd()).resolve()
+    rel = Path(os.path.relpath(site_root(here), here)).as_posix()
+    return "" if rel == "." else rel + "/"
+
+
 def publish_recording(result, name, *, n_frames=200) -> Path:
-    """Write ``_extra/recordings/<name>.rrd`` (a build product, so it is replaced) and return
-    its path."""
+    """Write ``_extra/recordings/<name>.rrd`` and its still ``<name>.png`` (the mechanism at a few
+    instants, what the page shows until the reader loads the viewer); both are build products, so
+    they are replaced. Returns the recording's path."""
     from .record import record
 
     folder = site_root() / "_extra" / RECORDINGS
     folder.mkdir(parents=True, exist_ok=True)
-    return record(result, folder / f"{name}.rrd", n_frames=n_frames, overwrite=True)
+    path = record(result, folder / f"{name}.rrd", n_frames=n_frames, overwrite=True)
+    write_still(result, folder / f"{name}.png")
+    return path
+
+
+def write_still(result, path) -> Path:
+    """The mechanism of ``result`` at :data:`STILL_INSTANTS` instants (``animate.snapshots``),
+    saved as a PNG at ``path``."""
+    import matplotlib.pyplot as plt
+
+    from .animate import snapshots
+
+    fig = snapshots(result, n=STILL_INSTANTS, size=STILL_SIZE)
+    try:
+        fig.savefig(path, dpi=STILL_DPI)
+    finally:
+        plt.close(fig)  # the page shows the saved file, not a stray figure output
+    return Path(path)
 
 
 def viewer(name, *, height=560) -> WebOnly:
-    """The embedded rerun web viewer playing ``recordings/<name>.rrd``, with a download link."""
+    """The rerun web viewer for ``recordings/<name>.rrd``, loaded when the reader clicks the
+    still of the mechanism (``recordings/<name>.png``) that stands in its place; with a
+    download link that works without JavaScript."""
     from .viewer import iframe_html
 
-    return WebOnly(iframe_html(f"{RECORDINGS}/{name}.rrd", height=height),
+    still = f"{RECORDINGS}/{name}.png"
+    if not (site_root() / "_extra" / still).is_file():
+        still = None  # published before stills existed: the button alone
+    return WebOnly(iframe_html(f"{RECORDINGS}/{name}.rrd", root=root_prefix(), still=still,
+                               height=height),
                    f"The web edition plays the rerun recording {name}.rrd here, in the embedded "
                    f"viewer; see the chapter on replaying recordings.")
 
@@ -62,12 +104,13 @@ def animation_html(anim, note=ANIMATION_NOTE) -> WebOnly:
 
 
 def recording_links(names, label="Recordings") -> WebOnly:
-    """Download links to ``recordings/<name>.rrd`` from any page, resolved at the site root the
-    way the viewer snippet does (``data-content_root``)."""
+    """Download links to ``recordings/<name>.rrd``, relative to the page (:func:`root_prefix`):
+    they work without JavaScript."""
+    import html
+
+    root = root_prefix()
     links = " ".join(
-        f'<a class="eme121-rrd" data-rrd="{RECORDINGS}/{n}.rrd" href="#" download>{n}.rrd</a>'
-        for n in names)
-    script = ("<script>document.querySelectorAll('a.eme121-rrd').forEach(a => a.href = "
-              "(document.documentElement.getAttribute('data-content_root') || './') + a.dataset.rrd);</script>")
-    return WebOnly(f"<p>{label} (download, then open in the rerun viewer): {links}</p>{script}",
+        f'<a class="eme121-rrd" href="{html.escape(root + f"{RECORDINGS}/{n}.rrd")}" download>'
+        f'{html.escape(n)}.rrd</a>' for n in names)
+    return WebOnly(f"<p>{html.escape(label)} (download, then open in the rerun viewer): {links}</p>",
                    f"{label}: " + ", ".join(f"{n}.rrd" for n in names) + " (web edition).")

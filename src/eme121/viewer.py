@@ -3,9 +3,10 @@
 The rerun-sdk wheel carries the web viewer inside its ``rerun`` binary, and the only way to get
 the files out is to let the binary serve them: :func:`install` runs
 ``rerun --serve-web`` on a free localhost port, downloads the files its ``index.html`` needs and
-stops the process. :func:`iframe_html` is the snippet a book page embeds; it points an ``<iframe>``
-at the copied viewer with ``?url=<absolute url of the .rrd>``, the only form the viewer accepts
-(a relative ``url`` fails), so the absolute url is worked out in the browser.
+stops the process. :func:`iframe_html` is the snippet a book page embeds: a still of the mechanism
+and a button; a click creates an ``<iframe>`` of the copied viewer with
+``?url=<absolute url of the .rrd>``, the only form the viewer accepts (a relative ``url`` fails),
+so the absolute url is worked out in the browser. Until then the page fetches none of the viewer.
 
 Only the files the served viewer itself references are used: ``rerun_notebook/static`` has a
 ``re_viewer_bg.wasm`` of a different build (the notebook widget's) that does not match this
@@ -196,33 +197,67 @@ def _wait_for_index(proc: subprocess.Popen, base: str, log_path: Path) -> bytes:
                        f"{START_TIMEOUT:.0f} s (last error: {last}):\n{_log_tail(log_path)}")
 
 
-def iframe_html(rrd_path: str, *, height: int = 560, title: str = "rerun viewer") -> str:
-    """HTML for a page of the built site: the viewer in an iframe playing ``rrd_path``.
+# The snippet's look, inline so it holds in a notebook front end as in the site's theme.
+_BUTTON_STYLE = ("display:block;width:100%;padding:8px;border:1px solid #c8ccd0;border-radius:6px;"
+                 "background:#fff;cursor:pointer")
+_LABEL_STYLE = ("display:inline-block;margin-top:6px;padding:6px 14px;border-radius:4px;"
+                "background:#1f6feb;color:#fff;font-weight:600")
+_HINT_STYLE = "display:block;font-size:85%;color:#555;margin-top:4px"
 
-    ``rrd_path`` is relative to the site root (``"recordings/lab1.rrd"``), as is the viewer
-    (``rerun-viewer/index.html``). Pages sit at any depth, so the root is read in the browser from
-    the ``data-content_root`` attribute Sphinx 7 puts on ``<html>``.
+
+def iframe_html(rrd_path: str, *, root: str = "", still: str | None = None, height: int = 560,
+                title: str = "rerun viewer") -> str:
+    """HTML for a page of the built site: a still of the mechanism with a button that loads the
+    viewer playing ``rrd_path`` in an iframe, and a download link to the recording.
+
+    The viewer's wasm is 43 MB: nothing of it is fetched until the reader clicks, and the
+    ``<iframe>`` only exists from then on. ``rrd_path`` and ``still`` are relative to the site
+    root (``"recordings/lab1.rrd"``), as is the viewer (``rerun-viewer/index.html``); ``root`` is
+    the relative path from the page's folder to the site root (``"../../"``), so the download link,
+    the still and the viewer resolve as plain relative links, without JavaScript. The viewer only
+    accepts an absolute ``?url=``: the click handler takes it from the download link, which the
+    browser has already resolved (``a.href``).
     """
     rrd_path = rrd_path.lstrip("/")
+    root = root if not root or root.endswith("/") else root + "/"
     uid = "rrv-" + hashlib.sha1(rrd_path.encode("utf-8")).hexdigest()[:10]
     name = html.escape(rrd_path.rsplit("/", 1)[-1])
-    # json.dumps gives a JS string literal; "</" is escaped so the path cannot end the <script>.
-    js_path = json.dumps(rrd_path).replace("</", "<\\/")
-    return f"""<div class="eme121-rerun" id="{uid}">
-<iframe id="{uid}-frame" title="{html.escape(title)}"
- style="width:100%;height:{int(height)}px;border:0" allowfullscreen></iframe>
-<p><a id="{uid}-dl" href="{html.escape(rrd_path)}" download>Download the recording ({name})</a></p>
+    esc = html.escape
+    frame_style = f"width:100%;height:{int(height)}px;border:0"
+    if still:
+        picture = (f'<img src="{esc(root + still.lstrip("/"))}" alt="The mechanism of {name} at '
+                   f'several instants (a still; the viewer plays the motion)" loading="lazy" '
+                   f'style="display:block;max-width:100%;max-height:{int(height) - 60}px;margin:0 auto">')
+    else:
+        picture = ""
+    # json.dumps gives a JS string literal; "</" is escaped so no value can end the <script>.
+    js = {k: json.dumps(v).replace("</", "<\\/") for k, v in
+          (("uid", uid), ("title", title), ("style", frame_style))}
+    return f"""<div class="eme121-rerun" id="{uid}" data-viewer="{esc(root + VIEWER_DIR)}/index.html">
+<button type="button" class="eme121-rerun-load" id="{uid}-load" style="{_BUTTON_STYLE}">
+{picture}<span style="{_LABEL_STYLE}">&#9654; Load the interactive viewer</span>
+<span style="{_HINT_STYLE}">rerun web viewer, a 43 MB download, fetched only when you click</span>
+</button>
+<p><a class="eme121-rrd-download" id="{uid}-dl" href="{esc(root + rrd_path)}" download>
+Download the recording ({name})</a></p>
 <p><small>The viewer needs the site served over http (<code>make serve</code>);
 it does not load from a file:// page.</small></p>
 <script>
 (function () {{
-  var rel = document.documentElement.getAttribute("data-content_root") || "./";
-  var root = new URL(rel, document.baseURI);
-  var rrd = new URL({js_path}, root).href;
-  var viewer = new URL("{VIEWER_DIR}/index.html", root).href;
-  document.getElementById("{uid}-dl").setAttribute("href", rel + {js_path});
-  // persist=0: iframes of one site share localStorage; do not carry one recording's layout to the next.
-  document.getElementById("{uid}-frame").src = viewer + "?url=" + encodeURIComponent(rrd) + "&persist=0";
+  var box = document.getElementById({js["uid"]});
+  var button = document.getElementById({js["uid"]} + "-load");
+  button.addEventListener("click", function () {{
+    var rrd = document.getElementById({js["uid"]} + "-dl").href;  // absolute: resolved by the browser
+    var viewer = new URL(box.getAttribute("data-viewer"), document.baseURI).href;
+    var frame = document.createElement("iframe");
+    frame.id = {js["uid"]} + "-frame";
+    frame.title = {js["title"]};
+    frame.setAttribute("style", {js["style"]});
+    frame.setAttribute("allowfullscreen", "");
+    // persist=0: iframes of one site share localStorage; do not carry one recording's layout to the next.
+    frame.src = viewer + "?url=" + encodeURIComponent(rrd) + "&persist=0";
+    button.replaceWith(frame);
+  }}, {{ once: true }});
 }})();
 </script>
 </div>

@@ -1,5 +1,123 @@
-"""Sphinx extension: site (see the package docstring)."""
+"""Sphinx extension: the self-contained static site.
+
+Every page must work offline, from the site alone (``tools/check_site.py`` proves it in a
+browser). What the theme and Jupyter Book's default extensions add that breaks that, and what
+this module does about it (the myst-nb keys are in ``_config.yml``, block "site"):
+
+- **thebe** (``sphinx_thebe``, always loaded by Jupyter Book): a "launch a live kernel" helper
+  pointing at unpkg.com and Binder. The book's explorers run without a kernel, so its scripts,
+  its CSS and its per-page config are dropped. It also defined ``const THEBE_JS_URL`` twice on
+  every page (a SyntaxError in the console), because Jupyter Book registers its body twice.
+- **duplicated inline scripts** (the togglebutton selector, thebe's): one copy each.
+- **ipywidgets**: the explorer's widgets need a kernel; the html builders show its text note
+  (``nb_mime_priority_overrides``), no widget manager is loaded from a CDN
+  (``nb_ipywidgets_js: {}``), and the widget state JSON nobody would read is dropped.
+- **any script or stylesheet from another host** that some extension adds: dropped, with a
+  warning (the build runs with ``-W``, so it fails and names the file).
+- **the colour mode**: pydata-sphinx-theme writes an empty ``data-mode`` when ``default_mode``
+  is not in the page context and then logs "Got invalid theme mode" as a console error on every
+  page; the context gets ``default_mode = "auto"`` (the theme's own default).
+- **two search boxes**: the header's persistent search field (pydata) and the sidebar's
+  (sphinx-book-theme); the header's goes (``navbar_persistent = []``), the sidebar's and the
+  Ctrl+K dialog stay.
+- **favicon**: no icon made browsers ask for ``/favicon.ico`` (a 404 on every first visit); the
+  site gets a small SVG one (``static/favicon.svg``).
+- **the general index** is empty (the book defines no index entries): not written
+  (``html_use_index = False``, which also drops the links to it).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from sphinx.util import logging
+
+STATIC = Path(__file__).with_name("static")
+FAVICON = STATIC / "favicon.svg"
+THEBE_MARKERS = ("THEBE_JS_URL", "thebe_selector")
+THEBE_FILES = ("sphinx-thebe.js", "sphinx-thebe.css")
+# ipywidgets' saved state (myst-nb embeds it when a notebook holds widget state): read only by the
+# ipywidgets HTML manager, which the site does not load (``nb_ipywidgets_js: {}``): dead weight
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+
+logger = logging.getLogger(__name__)
+
+
+def is_remote(url) -> bool:
+    """A url that leaves the site: an absolute http(s) one or a protocol-relative ``//host``."""
+    url = (url or "").strip().lower()
+    return url.startswith(("http://", "https://", "//"))
+
+
+def _asset_url(asset) -> str:
+    return getattr(asset, "filename", asset) or ""
+
+
+def _asset_body(asset) -> str:
+    attrs = getattr(asset, "attributes", {}) or {}
+    return attrs.get("body", "") or ""
+
+
+def is_thebe(asset) -> bool:
+    url, body = _asset_url(asset), _asset_body(asset)
+    return url.rsplit("/", 1)[-1] in THEBE_FILES or any(m in body for m in THEBE_MARKERS)
+
+
+def clean_assets(assets, pagename="", kind="script"):
+    """The page's scripts or stylesheets without thebe's, without remote ones (warned about)
+    and without a second copy of an inline script. Order is kept."""
+    kept, seen = [], set()
+    for asset in assets:
+        url, body = _asset_url(asset), _asset_body(asset)
+        if is_thebe(asset) or (getattr(asset, "attributes", {}) or {}).get("type") == WIDGET_STATE:
+            continue
+        if is_remote(url):
+            logger.warning(f"site: dropped the {kind} {url} from {pagename or 'a page'}: the site "
+                           f"loads nothing from the internet (serve it from _static)",
+                           type="eme121", subtype="remote-asset")
+            continue
+        key = (url, body) if body else None
+        if key is not None:
+            if key in seen:
+                continue
+            seen.add(key)
+        kept.append(asset)
+    return kept
+
+
+def page_context(app, pagename, templatename, context, doctree):
+    for name, kind in (("script_files", "script"), ("css_files", "stylesheet")):
+        assets = context.get(name)
+        if assets is not None:
+            # the builder restores its own lists after each page: editing in place is per page
+            assets[:] = clean_assets(assets, pagename, kind)
+    if not context.get("default_mode"):
+        context["default_mode"] = "auto"
+
+
+def drop_thebe_config(app, doctree, docname):
+    """The ``<script type="text/x-thebe-config">`` block sphinx-thebe puts in a page."""
+    from docutils import nodes
+
+    for node in list(doctree.children):
+        if isinstance(node, nodes.raw):
+            text = node.astext().strip()
+            if text.startswith('<script type="text/x-thebe-config">') or text.startswith("<script>kernelName ="):
+                doctree.remove(node)
+
+
+def configure(app, config):
+    options = dict(config.html_theme_options or {})
+    options.setdefault("navbar_persistent", [])
+    config.html_theme_options = options
+    if not config.html_favicon:
+        config.html_favicon = str(FAVICON)
+    config.html_use_index = False
 
 
 def setup(app):
+    app.connect("config-inited", configure)
+    # after myst-nb's per-page JavaScript (priority 500), so its additions are cleaned too
+    app.connect("html-page-context", page_context, priority=900)
+    # after sphinx-thebe's update_thebe_context (500), which adds the config block
+    app.connect("doctree-resolved", drop_thebe_config, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

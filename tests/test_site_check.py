@@ -1,0 +1,209 @@
+"""tools/check_site.py without a browser: link checking, the network accounting, console
+filtering and the summary, on small fixture pages and logs."""
+from __future__ import annotations
+
+import importlib.util
+import io
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+_spec = importlib.util.spec_from_file_location("check_site", ROOT / "tools" / "check_site.py")
+check_site = importlib.util.module_from_spec(_spec)
+sys.modules["check_site"] = check_site  # dataclasses look their module up there
+_spec.loader.exec_module(check_site)
+
+
+def write(root: Path, rel: str, body: str) -> Path:
+    path = root / rel
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"<!DOCTYPE html><html><head></head><body>{body}</body></html>", encoding="utf-8")
+    return path
+
+
+@pytest.fixture
+def site(tmp_path):
+    """A two-level site whose every reference resolves."""
+    write(tmp_path, "index.html", '<meta http-equiv="refresh" content="0; url=book/index.html" />')
+    write(tmp_path, "book/index.html",
+          '<a href="labs/lab1.html#simulation">lab 1</a> <a href="#top" id="top">top</a>'
+          '<a href="https://github.com/example/eme121">source</a>'  # a link out is fine
+          '<link rel="stylesheet" href="../_static/site.css">')
+    write(tmp_path, "book/labs/lab1.html",
+          '<section id="simulation"><img src="../../recordings/lab1.png" alt="">'
+          '<a href="../../recordings/lab1.rrd" download>lab1.rrd</a>'
+          '<a href="../index.html">up</a><a href="../">up, as a folder</a>'
+          '<img src="data:image/png;base64,AAAA"> <a href="mailto:x@example.org">mail</a>'
+          '<script src="../../_static/x.js?v=3"></script></section>')
+    for rel in ("recordings/lab1.png", "recordings/lab1.rrd", "_static/site.css", "_static/x.js"):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_bytes(b"x")
+    return tmp_path
+
+
+def test_a_site_whose_references_resolve_has_no_link_faults(site):
+    assert check_site.check_links(site) == []
+
+
+def test_missing_file_anchor_and_script_rewritten_download_are_faults(site):
+    write(site, "book/labs/lab2.html",
+          '<a href="../../recordings/lab2.rrd" download>missing file</a>'
+          '<a class="eme121-rrd" data-rrd="recordings/x.rrd" href="#" download>x.rrd</a>'
+          '<a href="lab1.html#nowhere">bad anchor</a><a href="#gone">bad local anchor</a>'
+          '<img src="../../recordings/lab2.png">')
+    faults = check_site.check_links(site)
+    text = "\n".join(faults)
+    assert len(faults) == 5, text
+    assert "no such file recordings/lab2.rrd" in text and "no such file recordings/lab2.png" in text
+    assert 'download link to nothing (href="#")' in text
+    assert 'no id "nowhere" in book/labs/lab1.html' in text and 'no id "gone" in the page' in text
+    assert all(f.startswith("book/labs/lab2.html: ") for f in faults)
+
+
+def test_resources_from_another_host_are_faults_links_out_are_not(site):
+    write(site, "book/cdn.html",
+          '<script src="https://cdn.jsdelivr.net/npm/x/embed-amd.js"></script>'
+          '<link rel="stylesheet" href="//maxcdn.bootstrapcdn.com/font-awesome.css">'
+          '<img src="http://example.org/a.png">'
+          '<a href="https://unpkg.com/thebe">a link, not loaded</a>')
+    faults = check_site.check_links(site)
+    assert len(faults) == 3 and all("loads from another host" in f for f in faults)
+    assert not any("unpkg" in f for f in faults)
+
+
+def test_links_outside_the_site_and_absolute_local_urls_are_faults(site):
+    write(site, "book/out.html", '<a href="../../etc/passwd">x</a><a href="http://127.0.0.1:8000/x.html">y</a>')
+    faults = check_site.check_links(site)
+    assert any("points outside the site" in f for f in faults)
+    assert any("absolute url" in f for f in faults)
+
+
+def test_site_pages_leave_out_the_viewer_app_and_assets(site):
+    write(site, "rerun-viewer/index.html", "")
+    write(site, "_static/vendor.html", "")
+    assert check_site.site_pages(site) == ["book/index.html", "book/labs/lab1.html", "index.html"]
+
+
+# --- the network log ------------------------------------------------------------------------
+
+def sent(rid, url):
+    return {"method": "Network.requestWillBeSent", "params": {"requestId": rid, "request": {"url": url}}}
+
+
+def finished(rid, n):
+    return {"method": "Network.loadingFinished", "params": {"requestId": rid, "encodedDataLength": n}}
+
+
+def test_network_summary_counts_bytes_outside_requests_and_bad_answers():
+    base = "http://127.0.0.1:4321/"
+    events = [
+        sent("1", base + "book/lab1.html"), finished("1", 1_200_000),
+        sent("2", base + "_static/mathjax/tex-chtml.js"), finished("2", 800_000),
+        sent("3", "data:image/png;base64,AAAA"), finished("3", 50),             # not a request
+        sent("4", "https://cdn.jsdelivr.net/npm/x.js"),
+        {"method": "Network.loadingFailed", "params": {"requestId": "4", "errorText": "net::ERR_NAME_NOT_RESOLVED"}},
+        sent("5", base + "favicon.ico"),
+        {"method": "Network.responseReceived", "params": {"requestId": "5", "response": {"status": 404}}},
+        finished("5", 300),
+        sent("6", base + "rerun-viewer/re_viewer_bg.wasm"),
+        {"method": "Network.loadingFailed", "params": {"requestId": "6", "errorText": "net::ERR_ABORTED",
+                                                      "canceled": True}},
+    ]
+    s = check_site.network_summary(events)
+    assert s.requests == 5
+    assert s.bytes == 1_200_000 + 800_000 + 300
+    assert s.outside == ["https://cdn.jsdelivr.net/npm/x.js"]
+    assert s.bad_status == [(base + "favicon.ico", 404)]
+    assert s.failed == [("https://cdn.jsdelivr.net/npm/x.js", "net::ERR_NAME_NOT_RESOLVED")]
+    assert s.largest[0] == (1_200_000, base + "book/lab1.html")
+
+
+def test_a_redirect_is_one_request_counted_once_per_hop():
+    events = [sent("1", "http://127.0.0.1:1/a"),
+              {"method": "Network.requestWillBeSent",
+               "params": {"requestId": "1", "request": {"url": "http://127.0.0.1:1/b"}, "redirectResponse": {}}},
+              finished("1", 10)]
+    s = check_site.network_summary(events)
+    assert s.requests == 2 and s.bytes == 10 and s.outside == []
+
+
+# --- the console ----------------------------------------------------------------------------
+
+def test_console_faults_keep_severe_entries_and_tolerate_listed_vendor_messages():
+    entries = [
+        {"level": "SEVERE", "message": "http://127.0.0.1:1/book/x.html 61:12 Uncaught SyntaxError: "
+                                       "Identifier 'THEBE_JS_URL' has already been declared"},
+        {"level": "WARNING", "message": "re_viewer.js deprecated parameters"},
+        {"level": "INFO", "message": "[PST]: Changed to auto mode"},
+        {"level": "SEVERE", "message": "http://127.0.0.1:1/rerun-viewer/index.html?url=x - No available adapters."},
+    ]
+    faults, tolerated = check_site.console_faults(entries)
+    assert len(faults) == 1 and "THEBE_JS_URL" in faults[0]
+    assert len(tolerated) == 1 and "headless" in tolerated[0]
+    # the same message from a page of ours is not tolerated
+    faults, _ = check_site.console_faults([{"level": "SEVERE", "message": "book/x.html No available adapters."}])
+    assert len(faults) == 1
+
+
+def test_every_tolerated_pattern_says_why():
+    for pattern, why in check_site.TOLERATED:
+        assert pattern and len(why) > 20
+
+
+# --- the summary and the pixels ---------------------------------------------------------------
+
+def test_summary_table_names_the_heaviest_page_and_the_totals():
+    light = check_site.PageResult("book/index.html", check_site.NetStats(requests=20, bytes=900_000))
+    heavy = check_site.PageResult("book/labs/lab1.html", check_site.NetStats(requests=40, bytes=4_200_000,
+                                                                           outside=["https://x"]),
+                                  viewers=1, viewers_ok=1, explorers=2, explorers_ok=1)
+    table = check_site.summary_table([light, heavy], link_faults=0)
+    assert "pages: 2   requests: 60   leaving 127.0.0.1: 1" in table
+    assert "heaviest first visit: book/labs/lab1.html 4.20 MB (limit 5 MB)" in table
+    assert "viewers ok: 1/1   explorers ok: 1/2   link faults: 0" in table
+
+
+def png(pixels) -> bytes:
+    from PIL import Image
+
+    img = Image.new("RGB", (len(pixels[0]), len(pixels)))
+    img.putdata([c for row in pixels for c in row])
+    out = io.BytesIO()
+    img.save(out, format="PNG")
+    return out.getvalue()
+
+
+def test_pixels_vary_tells_a_drawn_canvas_from_a_blank_one():
+    blank = png([[(30, 30, 30)] * 64] * 64)
+    drawn = png([[((x * 4) % 256, (y * 4) % 256, 128) for x in range(64)] for y in range(64)])
+    assert not check_site.pixels_vary(blank)
+    assert check_site.pixels_vary(drawn)
+
+
+def test_the_rerun_viewers_blocked_calls_home_are_tolerated_not_a_failed_page_fetch():
+    viewer_js = "http://127.0.0.1:1/rerun-viewer/re_viewer.js 1310 "
+    entries = [
+        {"level": "SEVERE", "message": viewer_js + "Fetch API cannot load https://tel.rerun.io/api/pog. Refused"},
+        {"level": "SEVERE", "message": viewer_js + "Connecting to 'https://api.github.com/repos/rerun-io/rerun/"
+                                                   "releases/latest' violates the following Content Security"},
+        {"level": "SEVERE", "message": "http://127.0.0.1:1/rerun-viewer/re_viewer.js 1291:24 TypeError: Failed to "
+                                       "fetch\n    at __wbg_fetch_7a70957ca5f8e785 (http://127.0.0.1:1/re_viewer.js)"},
+        {"level": "SEVERE", "message": "http://127.0.0.1:1/book/x.html 3:1 TypeError: Failed to fetch"},
+    ]
+    faults, tolerated = check_site.console_faults(entries)
+    assert len(tolerated) == 3
+    assert faults == ["http://127.0.0.1:1/book/x.html 3:1 TypeError: Failed to fetch"]
+
+
+def test_recording_loaded_needs_the_rrd_answered_and_finished():
+    url = "http://127.0.0.1:1/recordings/lab1.rrd"
+    answered = {"method": "Network.responseReceived", "params": {"requestId": "7", "response": {"status": 200}}}
+    ok = [sent("7", url), answered, finished("7", 500_000)]
+    assert check_site.recording_loaded(ok, url)
+    assert not check_site.recording_loaded(ok[:2], url)  # still loading
+    missing = [sent("8", url), {"method": "Network.responseReceived",
+                                "params": {"requestId": "8", "response": {"status": 404}}}, finished("8", 10)]
+    assert not check_site.recording_loaded(missing, url)
+    assert not check_site.recording_loaded(ok, url.replace("lab1", "lab2"))
