@@ -1,16 +1,12 @@
 """eme121.viewer: copying the rerun web viewer out of the rerun binary, and the page snippet."""
 from __future__ import annotations
 
-import json
-import re
-import shutil
 import signal
 import subprocess
 import sys
 import time
 from importlib.metadata import version
 from importlib.util import find_spec
-from urllib.parse import quote, urljoin
 
 import pytest
 
@@ -126,65 +122,7 @@ def test_server_that_never_answers_times_out_and_is_killed(tmp_path, monkeypatch
     assert spawned and spawned[0].poll() is not None
 
 
-# --- iframe_html --------------------------------------------------------------------------------
-
-def test_iframe_html_has_the_viewer_the_recording_and_a_download_link():
-    out = viewer.iframe_html("recordings/lab1.rrd", height=480, title="Lab 1")
-    assert '"recordings/lab1.rrd"' in out           # the JS string the urls are built from
-    assert '"rerun-viewer/index.html"' in out
-    assert "data-content_root" in out and "encodeURIComponent" in out
-    assert re.search(r'<a id="[^"]+-dl" href="recordings/lab1.rrd" download>', out)
-    assert "lab1.rrd" in re.search(r"<a [^>]*>(.*?)</a>", out).group(1)
-    assert "make serve" in out and "file://" in out
-    assert "height:480px" in out and 'title="Lab 1"' in out
-    assert "http://" not in out and "https://" not in out  # no CDN, nothing off-site
-
-
-def test_iframe_html_ids_are_distinct_per_path_and_stable():
-    def ids(s):
-        return set(re.findall(r'id="([^"]+)"', s))
-    a, b = viewer.iframe_html("recordings/a.rrd"), viewer.iframe_html("recordings/b.rrd")
-    assert ids(a) and ids(b) and not ids(a) & ids(b)
-    assert ids(a) == ids(viewer.iframe_html("recordings/a.rrd"))
-    assert len(ids(a)) == 3  # container, iframe, link
-
-
-def test_iframe_html_escapes_the_path():
-    out = viewer.iframe_html('x</script><b>"y.rrd', title='a"b')
-    assert out.count("</script>") == 1  # the path cannot close the script early
-    markup = re.sub(r"<script>.*?</script>", "", out, flags=re.S)
-    assert "<b>" not in markup and 'title="a&quot;b"' in markup
-
-
-@pytest.mark.parametrize("page, root", [
-    ("http://127.0.0.1:8000/book/04-labs/01-spring-pendulum.html", "../../"),
-    ("http://127.0.0.1:8000/intro.html", "./"),
-    ("http://127.0.0.1:8000/course/book/x.html", "../"),  # site served from a sub-folder
-])
-def test_iframe_script_resolves_urls_against_the_content_root(page, root):
-    # node runs the page's own script; it ships with this project's machines (Debian nodejs)
-    assert shutil.which("node"), "this test needs node (apt-get install nodejs)"
-    out = viewer.iframe_html("recordings/lab 1.rrd")
-    script = re.search(r"<script>(.*?)</script>", out, re.S).group(1)
-    harness = f"""
-    const els = {{}};
-    globalThis.document = {{
-      baseURI: {json.dumps(page)},
-      documentElement: {{ getAttribute: k => k === "data-content_root" ? {json.dumps(root)} : null }},
-      getElementById: id => (els[id] ??= {{ setAttribute(k, v) {{ this[k] = v; }} }}),
-    }};
-    {script}
-    console.log(JSON.stringify(els));
-    """
-    els = json.loads(subprocess.run(["node", "-e", harness], capture_output=True, text=True,
-                                    check=True, timeout=30).stdout)
-    site = urljoin(page, root)
-    rrd = urljoin(site, "recordings/lab%201.rrd")  # what the browser's URL() makes of the space
-    (src,) = [e["src"] for e in els.values() if "src" in e]
-    (href,) = [e["href"] for e in els.values() if "href" in e]
-    # quote with these safe characters is encodeURIComponent for ASCII
-    assert src == urljoin(site, "rerun-viewer/index.html") + "?url=" + quote(rrd, safe="!*'()") + "&persist=0"
-    assert href == root + "recordings/lab 1.rrd"
+# iframe_html (the snippet a page embeds, loaded on click): tests/test_site_viewer.py
 
 
 def test_module_command_installs(installed, capsys):

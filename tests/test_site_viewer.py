@@ -1,0 +1,197 @@
+"""The light viewer snippet (eme121.viewer.iframe_html), the book's publishing helpers
+(eme121.book) and the site extension (eme121.sphinxext.site), without building the book."""
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+from urllib.parse import quote, urljoin
+
+import pytest
+
+from eme121 import book, viewer
+from eme121.sphinxext import site
+
+
+def markup(snippet: str) -> str:
+    return re.sub(r"<script>.*?</script>", "", snippet, flags=re.S)
+
+
+def test_the_snippet_has_no_iframe_until_the_click_and_links_that_resolve_without_script():
+    out = viewer.iframe_html("recordings/lab1.rrd", root="../../", still="recordings/lab1.png", height=480)
+    page = markup(out)
+    assert "<iframe" not in page and 'createElement("iframe")' in out
+    assert 'href="../../recordings/lab1.rrd" download' in page
+    assert '<img src="../../recordings/lab1.png"' in page and 'loading="lazy"' in page
+    assert 'data-viewer="../../rerun-viewer/index.html"' in page
+    assert '<button type="button" class="eme121-rerun-load"' in page and "43 MB" in page
+    assert "height:480px" in out and 'href="#"' not in out
+    assert "http://" not in out and "https://" not in out  # nothing off-site
+
+
+def test_the_snippet_at_the_site_root_and_without_a_still():
+    out = viewer.iframe_html("/recordings/a.rrd")
+    assert 'href="recordings/a.rrd"' in out and 'data-viewer="rerun-viewer/index.html"' in out
+    assert "<img" not in out
+    assert 'href="x/recordings/a.rrd"' in viewer.iframe_html("recordings/a.rrd", root="x")  # a "/" is added
+
+
+def test_the_snippet_ids_are_distinct_per_recording_and_stable():
+    def ids(s):
+        return set(re.findall(r'id="([^"]+)"', s))
+    a, b = viewer.iframe_html("recordings/a.rrd"), viewer.iframe_html("recordings/b.rrd")
+    assert ids(a) and not ids(a) & ids(b)
+    assert ids(a) == ids(viewer.iframe_html("recordings/a.rrd"))
+
+
+def test_the_snippet_escapes_paths_and_title():
+    out = viewer.iframe_html('x</script><b>"y.rrd', title='a"b</script>')
+    assert out.count("</script>") == 1  # no value can close the script early
+    assert "<b>" not in markup(out)
+
+
+@pytest.mark.parametrize("page, root", [
+    ("http://127.0.0.1:8000/book/04-labs/01-spring-pendulum.html", "../../"),
+    ("http://127.0.0.1:8000/intro.html", ""),
+    ("http://127.0.0.1:8000/course/book/x.html", "../"),  # site served from a sub-folder
+])
+def test_the_click_makes_the_iframe_with_the_absolute_recording_url(page, root):
+    # node runs the snippet's own script on a small stand-in DOM and clicks the button
+    assert shutil.which("node"), "this test needs node (apt-get install nodejs)"
+    out = viewer.iframe_html("recordings/lab 1.rrd", root=root, title="Lab 1")
+    script = re.search(r"<script>(.*?)</script>", out, re.S).group(1)
+    uid = re.search(r'class="eme121-rerun" id="([^"]+)"', out).group(1)
+    dl_href = re.search(r'id="[^"]+-dl" href="([^"]+)"', out).group(1)
+    data_viewer = re.search(r'data-viewer="([^"]+)"', out).group(1)
+    harness = f"""
+    const page = {json.dumps(page)};
+    const made = [];
+    const box = {{ getAttribute: k => k === "data-viewer" ? {json.dumps(data_viewer)} : null }};
+    const button = {{ handlers: [], addEventListener(t, f, o) {{ this.handlers.push([t, f, o]); }},
+                      replaceWith(el) {{ this.replacedBy = el; }} }};
+    const link = {{ href: new URL({json.dumps(dl_href)}, page).href }};  // what a.href gives
+    globalThis.document = {{
+      baseURI: page,
+      getElementById: id => ({{ {json.dumps(uid)}: box, {json.dumps(uid + "-load")}: button,
+                              {json.dumps(uid + "-dl")}: link }})[id],
+      createElement: tag => {{ const el = {{ tag, attrs: {{}}, setAttribute(k, v) {{ this.attrs[k] = v; }} }};
+                              made.push(el); return el; }},
+    }};
+    {script}
+    const before = made.length;
+    const [type, handler, opts] = button.handlers[0];
+    handler();
+    console.log(JSON.stringify({{ before, type, once: opts.once, made, replaced: button.replacedBy === made[0] }}));
+    """
+    res = json.loads(subprocess.run(["node", "-e", harness], capture_output=True, text=True,
+                                    check=True, timeout=30).stdout)
+    assert res["before"] == 0  # nothing made before the click
+    assert res["type"] == "click" and res["once"] and res["replaced"]
+    (frame,) = res["made"]
+    site_root = urljoin(page, root)
+    rrd = urljoin(site_root, "recordings/lab%201.rrd")
+    assert frame["tag"] == "iframe" and frame["title"] == "Lab 1"
+    assert frame["src"] == (urljoin(site_root, "rerun-viewer/index.html") + "?url="
+                            + quote(rrd, safe="!*'()") + "&persist=0")
+
+
+# --- eme121.book ------------------------------------------------------------------------------
+
+@pytest.fixture
+def repo(tmp_path, monkeypatch):
+    """A repository root with a notebook folder two levels down, as the working directory."""
+    (tmp_path / "_config.yml").write_text("title: t\n")
+    (tmp_path / "_toc.yml").write_text("root: index\n")
+    labs = tmp_path / "book" / "04-labs"
+    labs.mkdir(parents=True)
+    monkeypatch.chdir(labs)
+    return tmp_path
+
+
+def test_root_prefix_is_the_way_up_from_the_notebook_folder(repo):
+    assert book.root_prefix() == "../../"
+    assert book.root_prefix(repo / "book") == "../"
+    assert book.root_prefix(repo) == ""
+
+
+def test_recording_links_are_relative_links_without_script(repo):
+    out = book.recording_links(["lab1-case1", "lab1-case2"], "The other cases").html
+    assert re.findall(r'href="([^"]+)"', out) == ["../../recordings/lab1-case1.rrd", "../../recordings/lab1-case2.rrd"]
+    assert "<script" not in out and 'href="#"' not in out and out.count(" download>") == 2
+    assert "lab1-case1.rrd, lab1-case2.rrd" in repr(book.recording_links(["lab1-case1", "lab1-case2"]))
+
+
+def test_viewer_shows_the_still_when_it_was_published(repo):
+    assert "<img" not in book.viewer("lab1").html  # no still on disk: the button alone
+    folder = repo / "_extra" / "recordings"
+    folder.mkdir(parents=True)
+    (folder / "lab1.png").write_bytes(b"\x89PNG")
+    w = book.viewer("lab1", height=500)
+    assert '<img src="../../recordings/lab1.png"' in w.html and 'href="../../recordings/lab1.rrd"' in w.html
+    assert "lab1.rrd" in w._repr_markdown_()  # the PDF's note
+
+
+def test_the_still_is_a_small_picture_of_the_mechanism(tmp_path):
+    from PIL import Image, ImageStat
+
+    from eme121 import models
+    from eme121.simulate import simulate
+
+    run = simulate(models.get("lab1"), 1.0)
+    path = book.write_still(run, tmp_path / "lab1.png")
+    assert path.read_bytes()[:4] == b"\x89PNG"
+    assert 5_000 < path.stat().st_size < 150_000  # tens of kB, next to a 43 MB viewer
+    img = Image.open(path)
+    assert img.size == (book.STILL_SIZE * book.STILL_DPI,) * 2
+    assert max(ImageStat.Stat(img.convert("L")).stddev) > 10  # something is drawn
+
+
+# --- eme121.sphinxext.site --------------------------------------------------------------------
+
+def js(filename="", **attrs):
+    from sphinx.builders.html._assets import _JavaScript
+
+    return _JavaScript(filename, **attrs)
+
+
+def test_clean_assets_drops_thebe_remote_duplicates_and_widget_state_keeps_order():
+    thebe_cfg = js(body='const THEBE_JS_URL = "https://unpkg.com/thebe@0.8.2/lib/index.js"; const thebe_selector = "x"')
+    toggle = js(body="var togglebuttonSelector = '.toggle';")
+    assets = [js("_static/documentation_options.js"), toggle, thebe_cfg, js("_static/sphinx-thebe.js"),
+              js("https://cdn.jsdelivr.net/npm/@jupyter-widgets/html-manager@1.0.6/dist/embed-amd.js"),
+              js(body="{}", type=site.WIDGET_STATE), js(body="var togglebuttonSelector = '.toggle';"),
+              thebe_cfg, js("_static/mathjax/tex-chtml.js", defer="defer")]
+    kept = site.clean_assets(assets, "book/x")
+    assert [a.filename or a.attributes["body"] for a in kept] == [
+        "_static/documentation_options.js", "var togglebuttonSelector = '.toggle';", "_static/mathjax/tex-chtml.js"]
+
+
+def test_remote_urls():
+    assert site.is_remote("https://cdn.example/x.js") and site.is_remote("//cdn.example/x.css")
+    assert not site.is_remote("_static/x.js") and not site.is_remote("")
+
+
+def test_page_context_cleans_in_place_and_sets_the_colour_mode():
+    scripts = [js("_static/a.js"), js("https://cdnjs.cloudflare.com/require.js")]
+    ctx = {"script_files": scripts, "css_files": []}
+    site.page_context(None, "book/x", "page.html", ctx, None)
+    assert ctx["script_files"] is scripts and [s.filename for s in scripts] == ["_static/a.js"]
+    assert ctx["default_mode"] == "auto"
+    ctx = {"default_mode": "dark"}
+    site.page_context(None, "book/x", "page.html", ctx, None)
+    assert ctx["default_mode"] == "dark"
+
+
+def test_configure_keeps_the_users_theme_options_and_adds_the_sites():
+    class Config:
+        html_theme_options = {"repository_url": "https://github.com/x/y"}
+        html_favicon = None
+        html_use_index = True
+    c = Config()
+    site.configure(None, c)
+    assert c.html_theme_options == {"repository_url": "https://github.com/x/y", "navbar_persistent": []}
+    assert Path(c.html_favicon).is_file() and c.html_favicon.endswith(".svg")
+    assert c.html_use_index is False
+    assert "<svg" in Path(c.html_favicon).read_text()
