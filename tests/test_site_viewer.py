@@ -189,9 +189,49 @@ def test_configure_keeps_the_users_theme_options_and_adds_the_sites():
         html_theme_options = {"repository_url": "https://github.com/x/y"}
         html_favicon = None
         html_use_index = True
+        templates_path = ["_templates"]
     c = Config()
     site.configure(None, c)
+    assert c.templates_path == [str(site.TEMPLATES), "_templates"]  # ahead of the theme's
     assert c.html_theme_options == {"repository_url": "https://github.com/x/y", "navbar_persistent": []}
     assert Path(c.html_favicon).is_file() and c.html_favicon.endswith(".svg")
     assert c.html_use_index is False
     assert "<svg" in Path(c.html_favicon).read_text()
+
+
+def test_matplotlibs_font_awesome_link_goes_other_remote_resources_are_reported():
+    jshtml = ('<link rel="stylesheet"\nhref="https://maxcdn.bootstrapcdn.com/font-awesome/4.4.0/css/font-awesome.min.css">\n'
+              '<script language="javascript">var a = 1;</script><i class="fa fa-play"></i>')
+    text, remote = site.strip_remote(jshtml)
+    assert "bootstrapcdn" not in text and text.startswith("<script") and remote == []
+    _, remote = site.strip_remote('<script src="https://cdn.jsdelivr.net/npm/x.js"></script>'
+                                  '<img src="//example.org/a.png"><a href="https://github.com/x">a link</a>')
+    assert remote == ["https://cdn.jsdelivr.net/npm/x.js", "//example.org/a.png"]
+
+
+def test_animation_html_has_no_cdn_link():
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    fig, ax = plt.subplots(figsize=(1, 1))
+    (line,) = ax.plot([0, 1], [0, 1])
+    anim = FuncAnimation(fig, lambda i: (line,), frames=2)
+    out = book.animation_html(anim)
+    plt.close(fig)
+    assert "font-awesome" not in out.html and "://" not in site.strip_remote(out.html)[0].split("<script")[0]
+    assert site.strip_remote(out.html)[1] == [] and "fa-play" in out.html
+    assert out._repr_markdown_() == f"*{book.ANIMATION_NOTE}*"
+
+
+def test_the_theme_macros_override_is_the_themes_file_without_fontawesome_js():
+    import pydata_sphinx_theme
+
+    theirs = (Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
+              / "webpack-macros.html").read_text()
+    ours = (site.TEMPLATES / "static" / "webpack-macros.html").read_text()
+    assert "fontawesome.js" in theirs and "scripts/fontawesome.js" not in ours
+
+    def tags(t):  # what the page gets: the asset tags, in order
+        return re.findall(r"<(?:link|script)\b[^>]*>", t)
+    assert tags(ours) == [t for t in tags(theirs) if "fontawesome.js" not in t], \
+        "pydata-sphinx-theme changed its webpack-macros.html: update the copy in eme121/sphinxext/templates"

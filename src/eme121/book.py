@@ -10,6 +10,7 @@ working directory up to the repository root is the path from the page up to the 
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 RECORDINGS = "recordings"
@@ -99,8 +100,14 @@ class WebOnly:
 ANIMATION_NOTE = "An animation plays here in the web edition; the still figure below shows the motion."
 
 
+# matplotlib's jshtml links Font Awesome 4 from a CDN for its buttons; the site's theme serves
+# Font Awesome 6, which has the same icons (fa-play, fa-step-forward, ...)
+_FONT_AWESOME_CDN = re.compile(r"<link\b[^>]*font-awesome[^>]*>\s*", re.I)
+
+
 def animation_html(anim, note=ANIMATION_NOTE) -> WebOnly:
-    return WebOnly(anim.to_jshtml(default_mode="loop"), note)
+    """The in-page animation (matplotlib's jshtml), without its link to a CDN."""
+    return WebOnly(_FONT_AWESOME_CDN.sub("", anim.to_jshtml(default_mode="loop")), note)
 
 
 def recording_links(names, label="Recordings") -> WebOnly:

@@ -20,6 +20,11 @@ this module does about it (the myst-nb keys are in ``_config.yml``, block "site"
 - **two search boxes**: the header's persistent search field (pydata) and the sidebar's
   (sphinx-book-theme); the header's goes (``navbar_persistent = []``), the sidebar's and the
   Ctrl+K dialog stay.
+- **Font Awesome**: the theme's ``fontawesome.js`` (1.5 MB on every first visit, for the few
+  icons of the header) is not loaded (``templates/static/webpack-macros.html``, the theme's own
+  file without that line): the theme's CSS draws the same icons from its 156 kB webfont.
+  matplotlib's in-page animations (``to_jshtml``) link Font Awesome 4 from a CDN for their
+  buttons; that link is removed from the pages (the theme's Font Awesome 6 has those icons).
 - **favicon**: no icon made browsers ask for ``/favicon.ico`` (a 404 on every first visit); the
   site gets a small SVG one (``static/favicon.svg``).
 - **the general index** is empty (the book defines no index entries): not written
@@ -27,11 +32,13 @@ this module does about it (the myst-nb keys are in ``_config.yml``, block "site"
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from sphinx.util import logging
 
 STATIC = Path(__file__).with_name("static")
+TEMPLATES = Path(__file__).with_name("templates")
 FAVICON = STATIC / "favicon.svg"
 THEBE_MARKERS = ("THEBE_JS_URL", "thebe_selector")
 THEBE_FILES = ("sphinx-thebe.js", "sphinx-thebe.css")
@@ -94,6 +101,39 @@ def page_context(app, pagename, templatename, context, doctree):
         context["default_mode"] = "auto"
 
 
+# matplotlib's jshtml preamble (matplotlib/_animation_data.py, JS_INCLUDE)
+_MPL_FONT_AWESOME = re.compile(
+    r"<link\b[^>]*href=[\"'](?:https?:)?//maxcdn\.bootstrapcdn\.com/font-awesome/[^\"']*[\"'][^>]*>\s*", re.I)
+# a tag that makes the browser fetch its url by itself (a link <a href> does not)
+_REMOTE_RESOURCE = re.compile(
+    r"<(script|link|img|iframe|source|video|audio|embed)\b[^>]*\b(?:src|href|data)\s*=\s*[\"']"
+    r"((?:https?:)?//[^\"']+)", re.I)
+
+
+def strip_remote(text: str) -> tuple[str, list[str]]:
+    """An HTML output without matplotlib's Font Awesome 4 link, and the remote resources it
+    still loads (each is a fault of the page that holds it)."""
+    text = _MPL_FONT_AWESOME.sub("", text)
+    return text, [m.group(2) for m in _REMOTE_RESOURCE.finditer(text)]
+
+
+def clean_raw_html(app, doctree, docname):
+    """Notebook outputs and raw blocks: see :func:`strip_remote`."""
+    from docutils import nodes
+
+    for node in list(doctree.findall(nodes.raw)):
+        if "html" not in node.get("format", "").split():
+            continue
+        old = node.astext()
+        new, remote = strip_remote(old)
+        if new != old:  # in place: the node keeps its classes (output, text_html)
+            node.children = []
+            node += nodes.Text(new)
+        for url in remote:
+            logger.warning(f"site: {docname} loads {url} from the internet; the site must serve "
+                           f"what it needs itself", location=node, type="eme121", subtype="remote-asset")
+
+
 def drop_thebe_config(app, doctree, docname):
     """The ``<script type="text/x-thebe-config">`` block sphinx-thebe puts in a page."""
     from docutils import nodes
@@ -109,6 +149,9 @@ def configure(app, config):
     options = dict(config.html_theme_options or {})
     options.setdefault("navbar_persistent", [])
     config.html_theme_options = options
+    if str(TEMPLATES) not in config.templates_path:
+        # before the theme's own templates: static/webpack-macros.html without fontawesome.js
+        config.templates_path = [str(TEMPLATES), *config.templates_path]
     if not config.html_favicon:
         config.html_favicon = str(FAVICON)
     config.html_use_index = False
@@ -120,4 +163,5 @@ def setup(app):
     app.connect("html-page-context", page_context, priority=900)
     # after sphinx-thebe's update_thebe_context (500), which adds the config block
     app.connect("doctree-resolved", drop_thebe_config, priority=900)
+    app.connect("doctree-resolved", clean_raw_html, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
