@@ -197,13 +197,22 @@ def test_the_rerun_viewers_blocked_calls_home_are_tolerated_not_a_failed_page_fe
     assert faults == ["http://127.0.0.1:1/book/x.html 3:1 TypeError: Failed to fetch"]
 
 
-def test_recording_loaded_needs_the_rrd_answered_and_finished():
+def test_recording_loaded_needs_the_rrd_answered_200_by_the_server():
     url = "http://127.0.0.1:1/recordings/lab1.rrd"
-    answered = {"method": "Network.responseReceived", "params": {"requestId": "7", "response": {"status": 200}}}
-    ok = [sent("7", url), answered, finished("7", 500_000)]
-    assert check_site.recording_loaded(ok, url)
-    assert not check_site.recording_loaded(ok[:2], url)  # still loading
-    missing = [sent("8", url), {"method": "Network.responseReceived",
-                                "params": {"requestId": "8", "response": {"status": 404}}}, finished("8", 10)]
-    assert not check_site.recording_loaded(missing, url)
-    assert not check_site.recording_loaded(ok, url.replace("lab1", "lab2"))
+    assert check_site.recording_loaded([("/rerun-viewer/index.html?url=x", 200), ("/recordings/lab1.rrd", 200)], url)
+    assert not check_site.recording_loaded([("/recordings/lab1.rrd", 404)], url)
+    assert not check_site.recording_loaded([("/recordings/lab2.rrd", 200)], url)
+
+
+def test_the_server_serves_the_folder_on_localhost_and_logs_what_it_answered(site):
+    import urllib.error
+    import urllib.request
+
+    (site / "a.wasm").write_bytes(b"\0asm")
+    with check_site.serve(site) as base:
+        assert base.startswith("http://127.0.0.1:")
+        with urllib.request.urlopen(base + "a.wasm") as r:
+            assert r.read() == b"\0asm" and r.headers["Content-Type"] == "application/wasm"
+        with pytest.raises(urllib.error.HTTPError):
+            urllib.request.urlopen(base + "missing.html")
+    assert ("/a.wasm", 200) in check_site._Quiet.served and ("/missing.html", 404) in check_site._Quiet.served

@@ -144,7 +144,8 @@ def test_the_still_is_a_small_picture_of_the_mechanism(tmp_path):
     assert path.read_bytes()[:4] == b"\x89PNG"
     assert 5_000 < path.stat().st_size < 150_000  # tens of kB, next to a 43 MB viewer
     img = Image.open(path)
-    assert img.size == (book.STILL_SIZE * book.STILL_DPI,) * 2
+    side = book.STILL_SIZE * book.STILL_DPI
+    assert all(0.8 * side < n < 1.3 * side for n in img.size)  # about square, title included
     assert max(ImageStat.Stat(img.convert("L")).stddev) > 10  # something is drawn
 
 

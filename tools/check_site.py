@@ -354,8 +354,14 @@ def pixels_vary(png: bytes, *, min_colors: int = 8, min_spread: float = 4.0) -> 
 
 
 class _Quiet(http.server.SimpleHTTPRequestHandler):
+    """Serves the site without printing; keeps (path, status) of every request it answered."""
+
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map,
                       ".wasm": "application/wasm", ".js": "text/javascript", ".svg": "image/svg+xml"}
+    served: list[tuple[str, int]] = []
+
+    def log_request(self, code="-", size="-"):
+        self.served.append((self.path, int(code) if isinstance(code, int) else 0))  # HTTPStatus is an int
 
     def log_message(self, *args):
         pass
@@ -526,7 +532,7 @@ def check_viewer(driver, logs, index, shots=None, page=""):
     if shots:
         driver.save_screenshot(str(shots / f"{_slug(page)}-viewer{index}-before.png"))
     rrd = box.find_element(By.CSS_SELECTOR, "a.eme121-rrd-download").get_attribute("href")
-    start = len(logs.events)
+    start = len(_Quiet.served)
     buttons[0].click()
     frame = wait_for(lambda: box.find_elements(By.CSS_SELECTOR, "iframe"), 10)
     if not frame:
@@ -547,20 +553,18 @@ def check_viewer(driver, logs, index, shots=None, page=""):
         driver.save_screenshot(str(shots / f"{_slug(page)}-viewer{index}-after.png"))
     if not ok:
         return f"the viewer's canvas did not draw within {VIEWER_TIMEOUT:.0f} s"
-    if not recording_loaded(logs.events[start:], rrd):
+    if not recording_loaded(_Quiet.served[start:], rrd):
         return f"the viewer did not load its recording {rrd.rsplit('/', 1)[-1]}"
     return None
 
 
-def recording_loaded(events, url) -> bool:
-    """Whether ``url`` was fetched and answered 200 among these network events (the viewer's
-    drawing alone does not prove it: its empty UI draws too)."""
-    ids = {e["params"]["requestId"] for e in events if e.get("method") == "Network.requestWillBeSent"
-           and e["params"].get("request", {}).get("url", "").split("?")[0] == url}
-    ok = {e["params"]["requestId"] for e in events if e.get("method") == "Network.responseReceived"
-          and e["params"].get("response", {}).get("status") in (200, 304)}
-    done = {e["params"]["requestId"] for e in events if e.get("method") == "Network.loadingFinished"}
-    return bool(ids & ok & done)
+def recording_loaded(served, url) -> bool:
+    """Whether the site's server answered the recording ``url`` with 200, among ``served``
+    ((path, status) pairs). The server's own log, because the viewer fetches from a worker,
+    which the page's DevTools network log does not see; and the viewer's drawing alone does not
+    prove it, its empty UI draws too."""
+    path = urlsplit(url).path
+    return any(p.split("?")[0] == path and status == 200 for p, status in served)
 
 
 def check_explorer(driver, ident):

@@ -15,7 +15,7 @@ from pathlib import Path
 
 RECORDINGS = "recordings"
 STILL_INSTANTS = 6        # instants drawn in a recording's still (animate.snapshots)
-STILL_SIZE = 4.0          # inches; saved at STILL_DPI: a ~400 px square, some tens of kB
+STILL_SIZE = 4.0          # inches; saved at STILL_DPI: about 400 px square, some tens of kB
 STILL_DPI = 100
 
 
@@ -59,7 +59,8 @@ def write_still(result, path) -> Path:
 
     fig = snapshots(result, n=STILL_INSTANTS, size=STILL_SIZE)
     try:
-        fig.savefig(path, dpi=STILL_DPI)
+        # tight: the saved picture grows to hold a title wider than the square axes
+        fig.savefig(path, dpi=STILL_DPI, bbox_inches="tight")
     finally:
         plt.close(fig)  # the page shows the saved file, not a stray figure output
     return Path(path)
