@@ -216,3 +216,21 @@ def test_the_server_serves_the_folder_on_localhost_and_logs_what_it_answered(sit
         with pytest.raises(urllib.error.HTTPError):
             urllib.request.urlopen(base + "missing.html")
     assert ("/a.wasm", 200) in check_site._Quiet.served and ("/missing.html", 404) in check_site._Quiet.served
+
+
+@pytest.mark.skipif(not (Path(check_site.CHROMIUM).exists() and Path(check_site.CHROMEDRIVER).exists()),
+                    reason="needs Debian's chromium and chromedriver (make browser-deps)")
+def test_the_browser_checks_on_a_fixture_page(tmp_path, capsys):
+    """The explorer contract in a real browser: a range input moved by move() and by an arrow
+    key, an ARIA slider inside a shadow root (as bokeh renders), and one whose signature() never
+    changes; raw math without MathJax; a console error of the page's own."""
+    (tmp_path / "index.html").write_text((ROOT / "tests" / "data" / "site_check_explorers.html").read_text())
+    assert check_site.main([str(tmp_path), "--viewers", "none"]) == 1
+    out = capsys.readouterr().out
+    faults = [line for line in out.splitlines() if line.startswith("FAULT ")]
+    assert "explorers ok: 2/3" in out and "leaving 127.0.0.1: 0" in out
+    assert any("explorer broken: signature() did not change after move('x', ±1)" in f for f in faults)
+    assert any("explorer broken: an arrow key" in f for f in faults)
+    assert any("math not rendered" in f for f in faults) and any("raw TeX" in f for f in faults)
+    assert any('console: ' in f and "an error of ours" in f for f in faults)
+    assert not any("explorer lab1" in f or "explorer shadow" in f for f in faults)

@@ -605,8 +605,8 @@ def check_page(driver, logs, base, page, shots=None, viewers=True) -> PageResult
     from selenium.webdriver.common.by import By
 
     t0 = time.monotonic()
-    # a first visit: nothing cached, nothing cacheable
-    driver.execute_cdp_cmd("Network.clearBrowserCache", {})
+    # a first visit: every request goes to the server (the cache is bypassed, not emptied: the
+    # viewer's wasm cached by an earlier page's click stays for the next page's click)
     driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
     logs.reset()
     loaded = True
@@ -679,7 +679,9 @@ def main(argv=None) -> int:
     p.add_argument("site", type=Path, help="the built site (_build/html)")
     p.add_argument("--pages", nargs="*", help="only these pages (paths relative to the site)")
     p.add_argument("--shots", type=Path, help="save screenshots of viewers and explorers here")
-    p.add_argument("--no-viewers", action="store_true", help="do not click the viewers")
+    p.add_argument("--viewers", choices=("all", "one", "none"), default="all",
+                   help="click the viewers of every page (default), of the first page that has one, "
+                        "or none")
     args = p.parse_args(argv)
     root = args.site.resolve()
     if not (root / "index.html").is_file():
@@ -696,7 +698,8 @@ def main(argv=None) -> int:
         try:
             logs = Logs(driver)
             for page in pages:
-                r = check_page(driver, logs, base, page, args.shots, viewers=not args.no_viewers)
+                click = args.viewers == "all" or (args.viewers == "one" and not any(r.viewers for r in results))
+                r = check_page(driver, logs, base, page, args.shots, viewers=click)
                 print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB, {r.net.requests} requests, "
                       f"{len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
                 results.append(r)
@@ -706,7 +709,7 @@ def main(argv=None) -> int:
     print()
     print(summary_table(results, len(link_faults)))
     faults = [f for r in results for f in r.faults] + link_faults
-    if not args.pages and not any(r.viewers for r in results) and not args.no_viewers:
+    if not args.pages and not any(r.viewers for r in results) and args.viewers != "none":
         faults.append("no page has a rerun viewer: the viewer check did not run")
     for line in faults:
         print(f"FAULT {line}")
