@@ -529,8 +529,8 @@ def check_viewer(driver, logs, index, shots=None, page=""):
         return "no load button in the viewer box"
     driver.execute_script("arguments[0].scrollIntoView({block: 'center'})", box)
     time.sleep(0.3)
-    if shots:
-        driver.save_screenshot(str(shots / f"{_slug(page)}-viewer{index}-before.png"))
+    if shots:  # the still and its button, as the reader first sees them
+        (shots / f"{_slug(page)}-viewer{index}-before.png").write_bytes(box.screenshot_as_png)
     rrd = box.find_element(By.CSS_SELECTOR, "a.eme121-rrd-download").get_attribute("href")
     start = len(_Quiet.served)
     buttons[0].click()
@@ -550,7 +550,7 @@ def check_viewer(driver, logs, index, shots=None, page=""):
         driver.switch_to.default_content()
     if shots:
         time.sleep(1.0)
-        driver.save_screenshot(str(shots / f"{_slug(page)}-viewer{index}-after.png"))
+        (shots / f"{_slug(page)}-viewer{index}-after.png").write_bytes(box.screenshot_as_png)
     if not ok:
         return f"the viewer's canvas did not draw within {VIEWER_TIMEOUT:.0f} s"
     if not recording_loaded(_Quiet.served[start:], rrd):
