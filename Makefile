@@ -5,6 +5,10 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.eme121-installed
 PORT   ?= 8000
+# make check-site clicks the rerun viewer on the first page that has one (it is one snippet on
+# every page; each click loads 43 MB of wasm in a software renderer, 30-140 s): VIEWERS=all for
+# every page
+VIEWERS ?= one
 # TeX set for `make pdf` (Debian packages; measured as the smallest that builds the book)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
                 texlive-xetex fonts-freefont-otf lmodern poppler-utils
@@ -65,7 +69,7 @@ browser-deps:
 # the built site in a real (headless) browser, served on 127.0.0.1: see tools/check_site.py
 check-site: $(STAMP) browser-deps
 	@test -d _build/html || { echo "no site yet: run 'make book' (and 'make pdf') first"; exit 1; }
-	$(BIN)/python tools/check_site.py _build/html
+	$(BIN)/python tools/check_site.py _build/html --viewers $(VIEWERS)
 
 serve:
 	@test -d _build/html || { echo "no site yet: run 'make book' first"; exit 1; }

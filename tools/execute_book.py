@@ -50,8 +50,14 @@ def main(argv=None) -> int:
     parser.add_argument("--report", default=str(ROOT / "_build" / "execution-times.txt"))
     args = parser.parse_args(argv)
 
+    import os
+
     from jupyter_cache import get_cache
     from jupyter_cache.executors import load_executor
+
+    # the kernels inherit this environment: a matplotlib backend set for headless tests (Agg)
+    # would leave the pages without figures; the kernels' own default draws inline
+    os.environ.pop("MPLBACKEND", None)
 
     emptied = tie_cache_to_source()
     cache = get_cache(str(CACHE))
