@@ -45,6 +45,7 @@ class Entry:
     target: Callable | None = None  # () -> the derived expression, where no quantity names it
     unknown: str = ""  # compare both sides solved for this unknown
     against: str = ""  # what the transcription is compared with, in words
+    title: str = ""  # what is wrong, in words, where the evidence's first clause does not say
 
 
 @dataclass(frozen=True)

@@ -253,5 +253,6 @@ ENTRIES = [
           build=lambda s: s["M"] * s["R"] * s["L"] * s["omega_0"] ** 2,
           correct=lambda s: s["M"] * s["R"] * s["L"] * s["omega_0"] ** 2 / 2,
           correct_text=r"\tau = \frac{1}{2}MRL\omega_0^2",
-          evidence="as above; it is 'the same as was found above' only because both are wrong"),
+          evidence="as above; it is 'the same as was found above' only because both are wrong",
+          title="The torque's magnitude lacks the same factor 1/2"),
 ]

@@ -490,7 +490,8 @@ ENTRIES = [
           status="erratum", quantity="theta_ddot", build=lambda s: _th_dec(s, +1),
           correct=lambda s: _th_dec(s, -1),
           correct_text=r"\theta'' = \frac{-mRF(t) - mkR^2\theta - mbR^2\theta' - MkR^2\theta - MbR^2\theta'}{MI_o + I_g m}",
-          evidence="copied from 3.1.5; " + _DENOMINATOR),
+          evidence="copied from 3.1.5; " + _DENOMINATOR,
+          title="Copied from 3.1.5 with its wrong sign of I_g m in the denominator"),
 
     # --- the key, 3.1.6 (Newton) ---------------------------------------------------------------
     Entry("hw_p5-key-1", ID, K316 + ", cart (line 1743)",

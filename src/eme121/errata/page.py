@@ -11,6 +11,7 @@ sections) written by :func:`notebook_cells`; each section's code cell prints
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -91,8 +92,13 @@ def plural(n: int, one: str, many: str | None = None) -> str:
 
 
 def anchor(entry: Entry) -> str:
-    """The entry's label on the errata page (lower case: sphinx folds labels' case)."""
-    return "errata-" + re.sub(r"[^a-z0-9]+", "-", entry.id.lower()).strip("-")
+    """The entry's label on the errata page. Sphinx folds a label's case, and two ids differ
+    only in case ("lab5_slip-code-f", "lab5_slip-code-F"): an id with capitals gets a short
+    hash of itself appended."""
+    slug = "errata-" + re.sub(r"[^a-z0-9]+", "-", entry.id.lower()).strip("-")
+    if entry.id != entry.id.lower():
+        slug += "-" + hashlib.sha1(entry.id.encode()).hexdigest()[:6]
+    return slug
 
 
 def chapter_anchor(chapter: Chapter) -> str:
@@ -105,8 +111,7 @@ def what_is_wrong(entry: Entry) -> str:
     own = getattr(entry, "title", "")
     if own:
         return own
-    # asides go ("(the student's eq. (1) has it)"), not sin(theta) nor eq. (1)
-    text = re.sub(r"\s+\([^()]*\s[^()]*\)", "", entry.evidence).strip()
+    text = _drop_asides(entry.evidence)
     clause = re.split(r";|\.\s+(?=[A-Z])|\.$", text, maxsplit=1)[0].strip()
     head, colon, _ = clause.partition(": ")
     if colon and len(head) >= 25:  # "a bracket slip: the factor ..." keeps its explanation
@@ -116,6 +121,28 @@ def what_is_wrong(entry: Entry) -> str:
     if not clause:
         return "The printed form differs"
     return _sentence(clause)
+
+
+def _drop_asides(text: str) -> str:
+    """``text`` without its asides in parentheses (" (the student's eq. (3) has it right)"):
+    a group after a space that holds a space; sin(theta) and eq. (1) stay."""
+    out, i = [], 0
+    while i < len(text):
+        if text[i] == "(" and i and text[i - 1] == " ":
+            depth, j = 0, i
+            while j < len(text):
+                depth += {"(": 1, ")": -1}.get(text[j], 0)
+                if depth == 0:
+                    break
+                j += 1
+            if j < len(text) and " " in text[i:j]:
+                if out and out[-1] == " ":
+                    out.pop()
+                i = j + 1
+                continue
+        out.append(text[i])
+        i += 1
+    return "".join(out).strip()
 
 
 def title(entry: Entry) -> str:

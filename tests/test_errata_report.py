@@ -1,0 +1,266 @@
+"""The errata page and the chapters' summaries: grouped in book order, every erratum once under
+its chapter, counts, words, links that resolve, nothing that cannot wrap.
+
+The page's rendering depends only on the entries and their checks' fields, so most tests render
+it from checks made up here (every entry confirmed, as the notebooks assert): they run in
+seconds. The check-results cache is tested on real checks of one chapter."""
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import pytest
+
+from eme121 import coursepage, errata, models
+from eme121.errata import page, results
+from eme121.errata.entry import Check
+from eme121.errata.entry import check as fresh_check
+
+ROOT = Path(__file__).resolve().parents[1]
+TOC_DOCS = re.findall(r"^\s*-\s*file:\s*(\S+)", (ROOT / "_toc.yml").read_text(), re.M)
+
+
+def made_up(entry) -> Check:
+    erratum = entry.status == "erratum"
+    return Check(entry, printed_matches=not erratum, correction_matches=True if erratum else None,
+                 symbolic_difference=None, numeric_difference=math.nan, details="held")
+
+
+@pytest.fixture(scope="module")
+def checks():
+    return [made_up(e) for e in errata.entries()]
+
+
+@pytest.fixture(scope="module")
+def whole_page(checks):
+    """The page as the notebook prints it: header, then per chapter its heading and errata."""
+    parts = [page.header(checks)]
+    for ch in page.chapters():
+        parts.append(f"({page.chapter_anchor(ch)})=\n## {ch.title}\n")
+        parts.append(page.chapter_errata(ch.models, checks))
+    return "\n".join(parts)
+
+
+def test_chapters_follow_the_book_order():
+    docs = [c.doc for c in page.chapters()]
+    assert docs == [d for d in TOC_DOCS if d in docs]  # _toc.yml's order
+    assert docs[0] == "book/01-introduction/02-vector-rate"
+    flat = [m for c in page.chapters() for m in c.models]
+    having = {e.model for e in errata.entries()}
+    assert sorted(flat) == sorted(having)  # every model with entries in exactly one chapter
+    ordered = [m for m in page.book_order() if m in having]
+    assert flat == ordered  # and the models in models.ids() order (notes first)
+    assert [m for m in flat if m in models.ids()] == [m for m in models.ids() if m in having]
+
+
+def test_chapter_titles_are_the_notebooks_titles():
+    lab1 = page.chapter_of("lab1")
+    first = json.loads((ROOT / f"{lab1.doc}.ipynb").read_text())["cells"][0]["source"]
+    assert "".join(first).splitlines()[0] == f"# {lab1.title}"
+    assert page.chapter_of("lab5_noslip") == page.chapter_of("lab5_slip")
+
+
+def test_every_erratum_once_under_its_own_chapter(checks):
+    for ch in page.chapters():
+        text = page.chapter_errata(ch.models, checks)
+        for e in errata.entries():
+            label = f"({page.anchor(e)})="
+            if e.status == "erratum" and e.model in ch.models:
+                assert text.count(label) == 1, e.id
+                assert text.count(f"#### {page.title(e)}\n") == 1, e.id
+            else:
+                assert label not in text, (ch.doc, e.id)
+
+
+def test_anchors_are_unique_even_with_case_folded():
+    anchors = [page.anchor(e) for e in errata.entries()]
+    assert len(set(anchors)) == len(anchors)
+    assert all(re.fullmatch(r"[a-z0-9-]+", a) for a in anchors)
+    chapters = [page.chapter_anchor(c) for c in page.chapters()]
+    assert len(set(chapters)) == len(chapters) and not set(chapters) & set(anchors)
+
+
+def test_counts_match_the_entries(checks, whole_page):
+    n_bad, n_all = len(errata.errata()), len(errata.entries())
+    assert f"In all: {n_bad} errata; {n_all - n_bad} printed items checked and right" in whole_page
+    for ch in page.chapters():
+        own = [e for m in ch.models for e in errata.entries(m)]
+        bad = sum(e.status == "erratum" for e in own)
+        head = page.chapter_errata(ch.models, checks).splitlines()[0]
+        assert head == (f"{bad} {'erratum' if bad == 1 else 'errata'}; {len(own) - bad} printed "
+                        f"item{'' if len(own) - bad == 1 else 's'} checked and right.")
+        assert whole_page.count(f"({page.chapter_anchor(ch)})=\n## {ch.title}\n") == 1
+
+
+def test_singular_and_plural(checks):
+    assert page.plural(1, "erratum", "errata") == "1 erratum"
+    assert page.plural(2, "erratum", "errata") == "2 errata"
+    assert page.plural(0, "erratum", "errata") == "0 errata"
+    one = page.chapter_errata(["hw_7_2e"], checks)  # a chapter with a single erratum
+    assert one.startswith("1 erratum;") and not re.search(r"\b1 errata", one)
+    assert not re.search(r"\b1 errata", page.header(checks))
+    assert "- {ref}`Textbook problem 7.2(e)" in page.header(checks)
+    assert "1 erratum" in page.summary(["hw_7_2e"], checks)
+
+
+def test_titles_are_words_not_ids():
+    for e in errata.errata():
+        t = page.title(e)
+        assert e.id not in t
+        assert t.startswith(e.where + ": ")
+        words = t[len(e.where) + 2:]
+        assert len(words) >= 8 and re.search(r"[A-Za-z]{4,}", words), e.id
+        assert len(t) <= len(e.where) + 2 + 112
+
+
+def _targets(text, role):
+    return re.findall(r"\{" + role + r"\}`(?:[^`<]*<)?([^`>]+)>?`", text)
+
+
+def test_every_link_target_exists(checks, whole_page):
+    sections = {s.label for s in coursepage.sections().values()}
+    summaries = "\n".join(page.summary(c.models, checks) for c in page.chapters())
+    text = whole_page + summaries
+    docs = set(_targets(text, "doc"))
+    assert docs and all(d.lstrip("/") in TOC_DOCS for d in docs), docs - {f"/{d}" for d in TOC_DOCS}
+    assert {f"/{c.doc}" for c in page.chapters()} <= docs  # every chapter linked
+    refs = set(_targets(text, "ref"))
+    defined = set(re.findall(r"^\(([a-z0-9-]+)\)=$", whole_page, re.M))
+    for target in refs:
+        if target.startswith("doc-"):
+            assert target in sections, target
+        else:
+            assert target in defined, target
+    # each erratum links its section of the course page (all have one)
+    for e in errata.errata():
+        s = coursepage.section_of(e.where)
+        assert s is not None, e.where
+        assert f"<{s.label}>`" in page.entry_markdown(made_up(e)), e.id
+
+
+def test_course_links_can_be_turned_off(monkeypatch, checks):
+    monkeypatch.setenv("EME121_COURSE_LINKS", "0")
+    text = page.chapter_errata(["lab1"], checks)
+    assert "<doc-" not in text and "§4.1.3 Mathematical model" in text
+
+
+def test_no_tables_and_no_code_twins(checks, whole_page):
+    outside_code = re.sub(r"^(`{3,})text\n.*?^\1$", "", whole_page, flags=re.M | re.S)
+    rows = [line for line in outside_code.splitlines() if line.lstrip().startswith("|")]
+    assert rows == []  # a Markdown table would be a row starting with "|"
+    assert not re.search(r"\$[^$\n]+\$ \(`", whole_page)  # math shown once, not beside code
+
+
+def test_printed_math_is_math_and_code_is_code():
+    lab1 = {e.id: e for e in errata.entries("lab1")}
+    shown = page.shown_as_printed(lab1["lab1-eq3-x4"].printed, lab1["lab1-eq3-x4"])
+    assert shown == "$$\n\\frac{g}{r} \\sin x_3 - \\frac{2x_2 x_4}{x_1}\n$$"
+    listing = page.shown_as_printed(lab1["lab1-matlab-paren"].printed, lab1["lab1-matlab-paren"])
+    assert listing == "```text\nif abs(temp)<2*eps)\n```"
+    aligned = [e for e in errata.entries() if e.printed.lstrip().startswith("&=")][0]
+    assert page.shown_as_printed(aligned.printed, aligned).startswith("$$\n\\begin{aligned}\n&=")
+    as_math = 0
+    for e in errata.errata():
+        for text, corr in ((e.printed, False), (e.correct_text, True)):
+            block = page.shown_as_printed(text, e, correction=corr) if text else ""
+            if block.startswith("$$"):
+                body = block[3:-3]
+                assert body.count("{") == body.count("}") and page._nested(body), e.id
+                as_math += 1
+    assert as_math >= 250  # the printed equations and their corrections render as math
+    # fragments that cannot stand as math (half an environment) are few and shown as code
+    cut = [e.id for e in errata.entries() if page.notation(e.printed, e) == "latex"
+           and page.math_body(e.printed) is None]
+    assert len(cut) <= 8, cut
+
+
+def test_lines_wrap(whole_page):
+    """Nothing that cannot wrap wider than the column: inline math is short, headings are
+    words, and display math is split at its own line breaks."""
+    for m in re.finditer(r"(?<!\$)\$([^$\n]+)\$(?!\$)", whole_page):
+        assert len(m.group(1)) <= 120, m.group(1)
+
+
+def test_summary_lists_the_chapters_errata(checks):
+    text = page.summary(["lab1"], checks)
+    lab1 = errata.entries("lab1")
+    bad = [e for e in lab1 if e.status == "erratum"]
+    assert text.startswith(f"This chapter checked {len(lab1)} printed items of the course page "
+                           f"against its derivation: {len(bad)} errata, {len(lab1) - len(bad)} "
+                           "items right.")
+    assert _targets(text, "ref") == [page.anchor(e) for e in bad]
+    assert "{doc}`errata page </book/errata>`" in text
+    clean = page.summary(["lab2"], [made_up(e) for e in errata.entries("lab2")])
+    assert "NOT CONFIRMED" not in clean
+
+
+def test_chapter_notebooks_end_with_their_summary():
+    for ch in page.chapters():
+        cells = json.loads((ROOT / f"{ch.doc}.ipynb").read_text())["cells"]
+        last = cells[-1]
+        assert last["metadata"]["eme121"]["role"] == "errata-summary", ch.doc
+        assert f"errata.summary({list(ch.models)!r})" in "".join(last["source"]), ch.doc
+        assert cells[-2]["metadata"]["eme121"]["role"] == "errata-summary-heading"
+
+
+def test_the_errata_notebook_is_the_generated_one():
+    nb = json.loads((ROOT / "book/errata.ipynb").read_text())
+    have = [("".join(c["source"]), c["metadata"].get("eme121")) for c in nb["cells"]]
+    want = [(c.source, c.metadata.get("eme121")) for c in page.notebook_cells()]
+    assert have == want  # else run the errata nbedit script
+    headings = [s for s, _ in have if s.startswith("(errata-chapter-")]
+    assert [h.split("\n## ")[1] for h in headings] == [c.title for c in page.chapters()]
+
+
+# --- the check-results cache ----------------------------------------------------------------
+
+@pytest.fixture
+def results_in(tmp_path, monkeypatch):
+    monkeypatch.setattr(results, "results_dir", lambda key=None: tmp_path / (key or "this"))
+    return tmp_path
+
+
+def _fields(c: Check):
+    return (c.printed_matches, c.correction_matches, str(c.symbolic_difference),
+            repr(c.numeric_difference), c.details, c.confirmed)
+
+
+def test_cache_returns_what_a_fresh_check_returns(results_in):
+    # lab1's equations (symbolic) and listings (verify()), not its simulated claim (seconds)
+    chosen = [e for e in errata.entries("lab1") if e.id != "lab1-simple-harmonic"]
+    for e in chosen:
+        assert results.cached(e) is None
+    first = [results.check(e) for e in chosen]  # checks and stores
+    assert len(list((results_in / "this").glob("*.pickle"))) == len(chosen)
+    again = [results.cached(e) for e in chosen]  # read back, not checked
+    fresh = [fresh_check(e) for e in chosen]
+    assert [_fields(c) for c in again] == [_fields(c) for c in fresh] == [_fields(c) for c in first]
+    assert all(c.entry is e for c, e in zip(again, chosen))
+    assert [_fields(results.check(e)) for e in chosen] == [_fields(c) for c in fresh]
+
+
+def test_changed_key_misses(results_in):
+    e = errata.entries("lab1")[0]
+    results.check(e)
+    assert results.cached(e) is not None
+    assert results.cached(e, key="another-source") is None
+    results.check(e, key="another-source")
+    assert results.cached(e, key="another-source") is not None
+
+
+def test_a_variant_of_a_catalog_entry_is_never_cached(results_in):
+    e = next(e for e in errata.entries("lab1") if e.id == "lab1-eq3-x4")
+    results.check(e)
+    variant = errata.Entry(**{**e.__dict__, "correct": e.build})  # same id, wrong correction
+    assert not results.cacheable(variant)
+    assert not results.check(variant).confirmed  # checked afresh, not the stored result
+    assert results.check(e).confirmed
+
+
+def test_key_covers_the_source():
+    from eme121 import cache
+
+    assert len(results.results_key()) == 24
+    assert results.results_key() != cache.source_key()  # also the numeric libraries' versions
