@@ -264,3 +264,19 @@ def test_key_covers_the_source():
 
     assert len(results.results_key()) == 24
     assert results.results_key() != cache.source_key()  # also the numeric libraries' versions
+
+
+def test_unchecked_entries_are_checked_over_a_pool_with_the_same_results(results_in, monkeypatch):
+    chosen = [e for e in errata.entries("lab1") if e.id != "lab1-simple-harmonic"]
+    chosen += errata.entries("note_1_2")
+    monkeypatch.setattr(results, "entries", lambda model_id=None: [
+        e for e in chosen if model_id is None or e.model == model_id])
+    monkeypatch.setattr(results, "PARALLEL_FROM", 2)
+    pooled = []
+    monkeypatch.setattr(results, "_check_in_pool",
+                        lambda ids, n, real=results._check_in_pool: pooled.append(ids) or real(ids, n))
+    got = results.checked(workers=2)
+    assert pooled == [["lab1", "note_1_2"]]  # whole models, the larger first
+    stored = sorted(p.stem for p in (results_in / "this").glob("*.pickle"))
+    assert stored == sorted(e.id for e in chosen)  # the workers stored every result
+    assert [_fields(c) for c in got] == [_fields(fresh_check(e)) for e in chosen]

@@ -440,17 +440,19 @@ def notebook_cells() -> list:
 
 
 def write_notebook(path: Path) -> bool:
-    """Write the errata page's cells into ``path`` (keeping its metadata); True if changed."""
+    """Write the errata page's cells into ``path`` (keeping its metadata, and the cells, with
+    their outputs, whose role and source are unchanged); True if anything changed."""
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
-    new = notebook_cells()
-    old = [(c.cell_type, c.source, c.metadata.get("eme121"), c.metadata.get("tags"))
-           for c in nb.cells]
-    if old == [(c.cell_type, c.source, c.metadata.get("eme121"), c.metadata.get("tags"))
-               for c in new]:
+
+    def key(c):
+        return json.dumps([c.cell_type, c.source, c.metadata.get("eme121"), c.metadata.get("tags")])
+
+    old = {key(c): c for c in nb.cells}
+    new = [old.get(key(c), c) for c in notebook_cells()]
+    if [key(c) for c in nb.cells] == [key(c) for c in new]:
         return False
     nb.cells = new
     nbformat.write(nb, path)
     return True
-

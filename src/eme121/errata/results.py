@@ -79,9 +79,39 @@ def check(entry: Entry, *, key: str | None = None) -> Check:
         return result
 
 
-def checked(model_id: str | None = None) -> list[Check]:
-    """The checks of every entry of the catalog (of ``model_id``), in book order."""
+def checked(model_id: str | None = None, *, workers: int | None = None) -> list[Check]:
+    """The checks of every entry of the catalog (of ``model_id``), in book order.
+
+    Entries this source has not checked yet are checked first over a pool of processes (one
+    per core, or ``workers``; each takes whole models, and stores what it checks), when there
+    are enough of them to pay for the pool; then every result is read back here. Where no pool
+    can be had, or caching is off, they are checked here, one after the other."""
+    todo = [e for e in entries(model_id) if results_dir() is not None and cached(e) is None]
+    by_model = sorted({e.model for e in todo}, key=lambda m: -sum(e.model == m for e in todo))
+    workers = min(workers or os.cpu_count() or 1, len(by_model))
+    if len(todo) >= PARALLEL_FROM and workers > 1:
+        _check_in_pool(by_model, workers)
     return [check(e) for e in entries(model_id)]
+
+
+PARALLEL_FROM = 40  # unchecked entries below which a pool costs more than it saves
+
+
+def _check_in_pool(model_ids: list[str], workers: int) -> None:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    try:
+        context = multiprocessing.get_context("fork")  # the workers inherit the imports
+        with ProcessPoolExecutor(workers, mp_context=context) as pool:
+            list(pool.map(_check_model, model_ids))
+    except Exception:  # no pool (or a worker died): check here instead
+        return
+
+
+def _check_model(model_id: str) -> int:
+    """In a worker: check (and store) one model's entries; the count."""
+    return len([check(e) for e in entries(model_id)])
 
 
 def cached(entry: Entry, *, key: str | None = None) -> Check | None:
