@@ -25,7 +25,7 @@ from .compare import shown
 from .entry import Check, Entry
 
 ERRATA_DOC = "book/errata"  # the errata page's docname
-ROOT = Path(__file__).resolve().parents[3]  # the repository (a source checkout)
+ROOT = Path(__file__).resolve().parents[3]  # the repository, in a source checkout
 # entries of no model belong to the chapter of their note
 NOTE_CHAPTERS = {"note_1_2": "book/01-introduction/02-vector-rate"}
 
@@ -46,10 +46,21 @@ class Chapter:
     models: tuple[str, ...]  # the model ids whose entries it checks
 
 
-@lru_cache(maxsize=1)
-def chapters(root: Path = ROOT) -> tuple[Chapter, ...]:
+def book_root() -> Path:
+    """The book's folder (the one with ``_toc.yml``): the source checkout this package is in,
+    else the nearest one above the working folder (a notebook runs in its own folder)."""
+    for folder in (ROOT, Path.cwd().resolve(), *Path.cwd().resolve().parents):
+        if (folder / "_toc.yml").is_file():
+            return folder
+    raise FileNotFoundError("the book's _toc.yml is neither beside this package's source nor "
+                            "above the working folder")
+
+
+@lru_cache(maxsize=4)
+def chapters(root: Path | None = None) -> tuple[Chapter, ...]:
     """Every chapter of ``_toc.yml`` that has entries, in book order, with the models its
     notebook names in its metadata (``"eme121": {"models": [...]}``)."""
+    root = root or book_root()
     toc = (root / "_toc.yml").read_text(encoding="utf-8")
     docs = re.findall(r"^\s*-\s*file:\s*(\S+)", toc, re.M)
     having = {e.model for e in entries()}
