@@ -280,3 +280,10 @@ def test_unchecked_entries_are_checked_over_a_pool_with_the_same_results(results
     stored = sorted(p.stem for p in (results_in / "this").glob("*.pickle"))
     assert stored == sorted(e.id for e in chosen)  # the workers stored every result
     assert [_fields(c) for c in got] == [_fields(fresh_check(e)) for e in chosen]
+
+
+def test_the_agreeing_items_are_folded_under_the_errata(checks):
+    text = page.chapter_errata(["lab1"], checks)
+    errata_part, folded = text.split("**Checked and right** (10 printed items):\n\n:::{toggle}\n")
+    assert errata_part.count("#### ") == 5 and folded.rstrip().endswith(":::")
+    assert folded.count("\n- ") + folded.startswith("- ") == 10

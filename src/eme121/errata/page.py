@@ -162,8 +162,9 @@ def title(entry: Entry) -> str:
 
 
 def _role_text(text: str) -> str:
-    """Text safe inside a role's explicit title (no backquotes, no angle brackets)."""
-    return text.replace("`", "'").replace("<", "‹").replace(">", "›")
+    """Text safe inside a role's explicit title: no backquote, no "<" (it would start the
+    target)."""
+    return text.replace("`", "'").replace("<", "‹")
 
 
 # --- how the document printed it ---------------------------------------------------------
@@ -314,13 +315,16 @@ def agreeing_markdown(checks: list[Check]) -> str:
     good = [c for c in checks if c.entry.status == "agrees"]
     if not good:
         return ""
-    lines = [f"**Checked and right** ({plural(len(good), 'printed item')}):", ""]
+    # folded on the site (a toggle), printed in full in the PDF: the errata come first
+    lines = [f"**Checked and right** ({plural(len(good), 'printed item')}):", "",
+             ":::{toggle}"]
     for c in good:
         e = c.entry
         how = "equals the derivation" if e.kind == "equation" else "verified"
         if not c.confirmed:
             how = "**DIFFERS**"
         lines.append(f"- {e.where}: {_inline(e.printed, e)} — {how}")
+    lines.append(":::")
     return "\n".join(lines) + "\n"
 
 
