@@ -287,3 +287,9 @@ def test_the_agreeing_items_are_folded_under_the_errata(checks):
     errata_part, folded = text.split("**Checked and right** (10 printed items):\n\n:::{toggle}\n")
     assert errata_part.count("#### ") == 5 and folded.rstrip().endswith(":::")
     assert folded.count("\n- ") + folded.startswith("- ") == 10
+
+
+def test_a_row_cut_out_of_a_matrix_is_shown_as_math_rows():
+    e = next(e for e in errata.entries("lab1") if e.where == "4.1.3, eq. (3), second row")
+    assert page._inline(e.printed, e) == ("$x_1 x_4^2 + g \\cos x_3 - \\frac{k}{m}(x_1 - l_0)$, "
+                                          "$x_4$")

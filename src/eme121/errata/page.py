@@ -336,6 +336,11 @@ def _inline(text: str, entry: Entry) -> str:
         body = math_body(text.replace("&", ""))
         if body is not None and "\\begin{aligned}" not in body and len(body) <= 90:
             return f"${body}$"
+        # rows cut out of a matrix or a list of lines: each row as its own formula
+        rows = [r.strip() for r in text.replace("&", "").split("\\\\") if r.strip()]
+        bodies = [math_body(r) for r in rows]
+        if len(rows) > 1 and all(b and "\\begin{" not in b and len(b) <= 90 for b in bodies):
+            return ", ".join(f"${b}$" for b in bodies)
     flat = " ".join(text.split())
     if how == "prose" and len(flat) <= 110:
         return f"“{flat}”"
