@@ -53,4 +53,5 @@ def test_the_reader_finds_the_chapters():
     files = toc_files()
     assert files[0] == "book/index"
     assert "book/04-labs/01-spring-pendulum" in files and "book/errata" in files
-    assert chapter("book/04-labs/01-spring-pendulum") == (["lab1"], ["lab1"])
+    declared, got = chapter("book/04-labs/01-spring-pendulum")
+    assert declared == ["lab1"] and set(got) == {"lab1"}  # the chapter and its explorer use lab1

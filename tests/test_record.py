@@ -43,8 +43,8 @@ def test_series_are_named_with_their_units_and_angles_are_in_degrees(run, tmp_pa
         "/plots/r": "r (m)", "/plots/theta": "theta (deg)", "/plots/r_dot": "r_dot (m/s)",
         "/plots/theta_dot": "theta_dot (deg/s)", "/plots/tension": "tension (N)",
         "/plots/energy": "energy (J)",
-        # lab1 declares no unit for the bob's position x, y (a Display in models/lab1.py)
-        "/plots/x": "x", "/plots/y": "y"}
+        # lab1 declares no unit for the bob's position x, y: worked out from the parameters'
+        "/plots/x": "x (m)", "/plots/y": "y (m)"}
     for name, convert in (("theta", np.degrees), ("theta_dot", np.degrees), ("r", float),
                           ("tension", float)):
         t, values = read_column(path, f"/plots/{name}", "Scalars:scalars")

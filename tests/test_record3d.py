@@ -58,7 +58,8 @@ def test_3d_recording_series_have_units_angles_in_degrees_and_readable_panels(ru
         t, values = read_column(path, f"/plots/{name}", "Scalars:scalars")
         assert np.allclose([v[0] for v in values], np.degrees(run[name]), rtol=1e-12)
     assert s.panels["angles (deg)"] == ("/plots/psi", "/plots/phi")
-    assert s.panels["forces (N)"] == ("/plots/normal", "/plots/friction")
+    # pivot_z declares no unit: N, worked out from the parameters' units
+    assert s.panels["forces (N)"] == ("/plots/normal", "/plots/friction", "/plots/pivot_z")
     assert max(len(v) for v in s.panels.values()) <= MAX_SERIES
     shown = [e for v in s.panels.values() for e in v]
     assert sorted(shown) == sorted(e for e in s.rows if e.startswith("/plots/"))

@@ -24,6 +24,7 @@ ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / "_build" / ".jupyter_cache"
 KEY_FILE = CACHE.parent / "jupyter_cache.source-key"
 TIMEOUT = 900  # s, as _config.yml's execute.timeout
+LAST = ("errata.ipynb",)  # executed after the others
 
 
 def toc_notebooks():
@@ -68,9 +69,14 @@ def main(argv=None) -> int:
     print(f"execute_book: {len(stale)} of {len(notebooks)} notebooks to execute"
           f"{' (package source changed: cache emptied)' if emptied else ''}", flush=True)
     start = time.perf_counter()
-    if stale:
+    # the errata page reads the check results the chapters stored (eme121.errata.results): run
+    # it after them, when its 804 checks are cached (5 s instead of 45 s)
+    last = [u for u in stale if Path(u).name in LAST]
+    for batch in ([u for u in stale if u not in last], last):
+        if not batch:
+            continue
         executor = load_executor("local-parallel", cache=cache)
-        result = executor.run_and_cache(filter_uris=stale, timeout=TIMEOUT)
+        result = executor.run_and_cache(filter_uris=batch, timeout=TIMEOUT)
         failed = result.excepted + result.errored
         if failed:
             for uri in failed:
