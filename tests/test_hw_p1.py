@@ -229,5 +229,5 @@ def test_the_command_line_simulates(capsys, tmp_path):
     assert main(["simulate", ID, "--t-end", "5", "--out", str(out)]) == 0
     capsys.readouterr()
     rows = list(csv.DictReader(out.open()))
-    assert list(rows[0])[:5] == ["t", "x", "theta", "x_dot", "theta_dot"]
-    assert float(rows[-1]["t"]) == pytest.approx(5.0)
+    assert list(rows[0])[:5] == ["t (s)", "x (m)", "theta (rad)", "x_dot (m/s)", "theta_dot (rad/s)"]
+    assert float(rows[-1]["t (s)"]) == pytest.approx(5.0)
