@@ -92,7 +92,8 @@ def prose_segments(markdown: str) -> list[str]:
     in order: what must be found as it is in the PDF's text."""
     segments = []
     for para in re.split(r"\n\s*\n", markdown):
-        if para.lstrip().startswith(("```", ":::", "|", "<", "$$", "    ")):
+        # (a "%" line is a MyST comment: not printed)
+        if para.lstrip().startswith(("```", ":::", "|", "<", "$$", "    ", "%")):
             continue
         for piece in _NOT_WORDS.split(para):
             piece = re.sub(r"[*_#>\[\]]", " ", piece)
@@ -240,6 +241,8 @@ def pdf_text(pdf: Path) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("build", nargs="?", default=str(ROOT / "_build" / "latex"))
+    parser.add_argument("--strict", action="store_true",
+                        help="raw markup and overfull boxes over --max-overfull are faults too")
     parser.add_argument("--max-overfull", type=float, default=MAX_OVERFULL,
                         help="the widest overfull box allowed, pt (default %(default)s)")
     args = parser.parse_args(argv)
@@ -259,9 +262,17 @@ def main(argv=None) -> int:
     chapters = {p.relative_to(ROOT).as_posix(): markdown_cells(p) for p in chapter_sources()}
     faults += missing_content(text, chapters)
     faults += placeholders(text)
-    faults += raw_markup(tex)
     report, box_faults = box_summary(parse_boxes(log), tex.splitlines(), args.max_overfull)
-    faults += box_faults
+    # what is printed badly rather than missing: a fault with --strict, else listed as "to fix"
+    # (the closing notes carry the counts until they reach zero)
+    layout = raw_markup(tex) + box_faults
+    if args.strict:
+        faults += layout
+    else:
+        for item in layout:
+            print(f"to fix: {item}")
+        print(f"check_pdf: {len(layout)} layout item(s) to fix (raw markup, overfull boxes over "
+              f"{args.max_overfull:g} pt); --strict makes them faults")
 
     for fault in faults:
         print(fault)

@@ -278,7 +278,8 @@ def course_link(entry: Entry) -> str:
     section = coursepage.section_of(entry.where)
     if section is None:
         return "the course page"
-    text = f"§{section.number} {section.title}"
+    # a title's $math$ (2.1.3 "Solution using $F = ma$") would print as text inside a link
+    text = f"§{section.number} {section.title}".replace("$", "")
     if not course_links():
         return f"course page {_role_text(text)}"
     return f"course page {{ref}}`{_role_text(text)} <{section.label}>`"
@@ -323,7 +324,11 @@ def agreeing_markdown(checks: list[Check]) -> str:
         how = "equals the derivation" if e.kind == "equation" else "verified"
         if not c.confirmed:
             how = "**DIFFERS**"
-        lines.append(f"- {e.where}: {_inline(e.printed, e)} — {how}")
+        shown = _inline(e.printed, e)
+        if shown.startswith("$$"):  # a long formula: displayed under its line (it can wrap)
+            lines += [f"- {e.where} — {how}:", "", "  " + shown.replace("\n", "\n  "), ""]
+        else:
+            lines.append(f"- {e.where}: {shown} — {how}")
     lines.append(":::")
     return "\n".join(lines) + "\n"
 
@@ -332,20 +337,42 @@ def _inline(text: str, entry: Entry) -> str:
     """A short form of a printed item for a one-line list entry: inline math (its alignment
     marks dropped) where it is one short formula, else the prose or the start of the code."""
     how = notation(text, entry)
+    if how == "code" and entry.kind == "claim" and text.count("$") % 2 == 0 and "$" in text:
+        how = "prose"  # a sentence with its own $math$, kept as code in the full report only
     if how == "latex":
         body = math_body(text.replace("&", ""))
-        if body is not None and "\\begin{aligned}" not in body and len(body) <= 90:
-            return f"${body}$"
+        if body is not None and "\\begin{aligned}" not in body:
+            # a long formula stays math, displayed (inline math cannot wrap on the site)
+            return f"${body}$" if len(body) <= 90 else f"$$\n{body}\n$$"
         # rows cut out of a matrix or a list of lines: each row as its own formula
         rows = [r.strip() for r in text.replace("&", "").split("\\\\") if r.strip()]
         bodies = [math_body(r) for r in rows]
-        if len(rows) > 1 and all(b and "\\begin{" not in b and len(b) <= 90 for b in bodies):
-            return ", ".join(f"${b}$" for b in bodies)
+        if len(rows) > 1 and all(b and "\\begin{" not in b for b in bodies):
+            if all(len(b) <= 90 for b in bodies):
+                return ", ".join(f"${b}$" for b in bodies)
+            return "$$\n\\begin{gathered}\n" + " \\\\\n".join(bodies) + "\n\\end{gathered}\n$$"
     flat = " ".join(text.split())
-    if how == "prose" and len(flat) <= 110:
-        return f"“{flat}”"
+    if how == "prose":
+        # prose keeps its own $math$ (rendered): cut only between formulas, never inside one
+        return f"“{_cut_outside_math(flat, 110)}”"
     flat = flat if len(flat) <= 70 else flat[:70].rsplit(" ", 1)[0] + " …"
     return "`" + flat.replace("`", "'") + "`"
+
+
+def _cut_outside_math(text: str, limit: int) -> str:
+    """``text`` up to about ``limit`` characters, cut at a space outside any $...$."""
+    if len(text) <= limit:
+        return text
+    inside = False
+    cut = None
+    for i, ch in enumerate(text):
+        if ch == "$":
+            inside = not inside
+        elif ch == " " and not inside:
+            if i > limit and cut is not None:
+                break
+            cut = i
+    return text if cut is None else text[:cut] + " …"
 
 
 def _sentence(text: str) -> str:
