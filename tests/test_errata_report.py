@@ -209,7 +209,7 @@ def test_the_errata_notebook_is_the_generated_one():
     nb = json.loads((ROOT / "book/errata.ipynb").read_text())
     have = [("".join(c["source"]), c["metadata"].get("eme121")) for c in nb["cells"]]
     want = [(c.source, c.metadata.get("eme121")) for c in page.notebook_cells()]
-    assert have == want  # else run the errata nbedit script
+    assert have == want  # else run tools/nbedit/errata.py (see tools/nbedit/README.md)
     headings = [s for s, _ in have if s.startswith("(errata-chapter-")]
     assert [h.split("\n## ")[1] for h in headings] == [c.title for c in page.chapters()]
 
