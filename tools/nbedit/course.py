@@ -1,7 +1,7 @@
 """nbedit script of helper "course" (issue 11, item 9: consistent chapter titles). Idempotent.
 
 Usage (from the repository root):
-    /work/main/.venv/bin/python /work/wt/nbedit/course.py book/**/*.ipynb
+    .venv/bin/python tools/nbedit/course.py book/**/*.ipynb
 
 It edits only the first line of each chapter notebook's cell 0 (the "# title" line; the rest of
 the cell is kept), giving every chapter a title of one pattern, "<kind> <n>: <subject>"

@@ -1,7 +1,7 @@
 """nbedit script of helper "errata" (issue 11, item 5). Idempotent; touches only its own cells.
 
 Usage (from the repository root, its src first on the path):
-    PYTHONPATH=$PWD/src .venv/bin/python /work/wt/nbedit/errata.py book/**/*.ipynb
+    PYTHONPATH=$PWD/src .venv/bin/python tools/nbedit/errata.py book/**/*.ipynb
 
 - book/errata.ipynb: its cells are written by eme121.errata.page.notebook_cells() (one markdown
   heading per chapter, so the contents sidebar lists the chapters, and one code cell each);

@@ -3,7 +3,7 @@ sphinx-exercise exercises, our solution behind sphinx-exercise's gated solution 
 the assert cells folded.
 
 Usage (from the repository root, its ``src`` on PYTHONPATH):
-    PYTHONPATH=src .venv/bin/python /work/wt/nbedit/exercise.py book/0*/*.ipynb
+    PYTHONPATH=src .venv/bin/python tools/nbedit/exercise.py book/0*/*.ipynb
 
 For each notebook it
 1. inserts, right after the title cell (cell 0, untouched), one markdown cell with an

@@ -1,6 +1,6 @@
 """nbedit script of helper "explorer" (issue 11, item 4): the offline explorers.
 
-Usage: $PY /work/wt/nbedit/explorer.py book/**/*.ipynb   (idempotent; touches only its own cells)
+Usage: $PY tools/nbedit/explorer.py book/**/*.ipynb   (idempotent; touches only its own cells)
 
 In each chapter notebook's ``## Explorer`` section:
 - the section's heading cell becomes ours (role ``explorer-intro``): ``## Explorer`` and a

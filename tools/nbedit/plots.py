@@ -1,6 +1,6 @@
 """nbedit script of helper "plots" (issue 11, item 9): edits only the existing cells it must fix.
 
-    python /work/wt/nbedit/plots.py book/**/*.ipynb
+    python tools/nbedit/plots.py book/**/*.ipynb
 
 Idempotent: each edited cell is found by its role (metadata ``{"eme121": {"role": ...}}``, set
 on the first run) or else by the text it had before; a second run changes nothing. Notebooks

@@ -1,7 +1,7 @@
 """nbedit script of helper *schematic* (issue 11, item 10): each chapter with a model opens with
 its labelled schematic, right after the imports cell.
 
-Usage: python /work/wt/nbedit/schematic.py book/**/*.ipynb   (run from the repository root, with
+Usage: python tools/nbedit/schematic.py book/**/*.ipynb   (run from the repository root, with
 PYTHONPATH=src so the captions are read from eme121.schematics)
 
 For each notebook whose metadata names models ("eme121": {"models": [...]}), the cells this
