@@ -516,6 +516,32 @@ def wait_for(predicate, timeout, step=0.25):
     return predicate()
 
 
+# Opens what hides an element as a reader would: a collapsed solution dropdown (sphinx-exercise's
+# admonition, toggled by sphinx-togglebutton: a click on its title), a {toggle} container (its
+# button sits just before it), a <details>.
+_REVEAL = """
+let el = arguments[0], opened = 0;
+for (let a = el; a; a = a.parentElement) {
+  if (a.tagName === 'DETAILS' && !a.open) { a.open = true; opened++; }
+  if (a.classList && a.classList.contains('toggle-hidden')) {
+    const own = a.querySelector(':scope > .admonition-title');
+    const before = a.previousElementSibling;
+    const button = own || (before && before.matches('button.toggle-button') ? before : null);
+    if (button) { button.click(); opened++; }
+  }
+}
+return opened;
+"""
+
+
+def reveal(driver, element) -> int:
+    """Open the dropdowns and toggles around ``element``; returns how many were opened."""
+    opened = driver.execute_script(_REVEAL, element)
+    if opened:
+        time.sleep(0.5)  # the toggle's transition
+    return opened
+
+
 def check_viewer(driver, logs, index, shots=None, page=""):
     """Click the index-th viewer's button; the iframe must appear and its canvas draw."""
     from selenium.webdriver.common.by import By
@@ -527,6 +553,7 @@ def check_viewer(driver, logs, index, shots=None, page=""):
     buttons = box.find_elements(By.CSS_SELECTOR, "button.eme121-rerun-load")
     if not buttons:
         return "no load button in the viewer box"
+    reveal(driver, box)
     driver.execute_script("arguments[0].scrollIntoView({block: 'center'})", box)
     time.sleep(0.3)
     if shots:  # the still and its button, as the reader first sees them
@@ -675,14 +702,18 @@ def check_page(driver, logs, base, page, shots=None, viewers=True) -> PageResult
 
 
 def main(argv=None) -> int:
+    global PAGE_LIMIT  # --page-limit-mb sets it for the checks below
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("site", type=Path, help="the built site (_build/html)")
     p.add_argument("--pages", nargs="*", help="only these pages (paths relative to the site)")
     p.add_argument("--shots", type=Path, help="save screenshots of viewers and explorers here")
+    p.add_argument("--page-limit-mb", type=float, default=PAGE_LIMIT / MB,
+                   help="the largest first visit of a page, MB (default %(default)g, the goal)")
     p.add_argument("--viewers", choices=("all", "one", "none"), default="all",
                    help="click the viewers of every page (default), of the first page that has one, "
                         "or none")
     args = p.parse_args(argv)
+    PAGE_LIMIT = args.page_limit_mb * MB
     root = args.site.resolve()
     if not (root / "index.html").is_file():
         print(f"check_site: no site at {root} (no index.html): run 'make book' first")

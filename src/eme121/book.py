@@ -107,8 +107,13 @@ _FONT_AWESOME_CDN = re.compile(r"<link\b[^>]*font-awesome[^>]*>\s*", re.I)
 
 
 def animation_html(anim, note=ANIMATION_NOTE) -> WebOnly:
-    """The in-page animation (matplotlib's jshtml), without its link to a CDN."""
-    return WebOnly(_FONT_AWESOME_CDN.sub("", anim.to_jshtml(default_mode="loop")), note)
+    """The in-page animation (matplotlib's jshtml), without its link to a CDN. Frames are JPEG:
+    a third lighter than PNG for these drawings (1.45 -> 1.03 MB for 120 frames of midterm P1)."""
+    import matplotlib
+
+    with matplotlib.rc_context({"animation.frame_format": "jpeg"}):
+        html = anim.to_jshtml(default_mode="loop")
+    return WebOnly(_FONT_AWESOME_CDN.sub("", html), note)
 
 
 def recording_links(names, label="Recordings") -> WebOnly:
