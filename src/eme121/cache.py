@@ -72,17 +72,17 @@ def derivation_key() -> str:
 def reachable_modules(root: Path) -> set[Path]:
     """The package files reachable from DERIVATION_ROOTS by ``import``/``from ... import``
     statements anywhere in a module (lazy imports inside functions included)."""
-    todo = []
+    unread = []
     for name in DERIVATION_ROOTS:
         target = root / name
-        todo += sorted(target.rglob("*.py")) if target.is_dir() else [target]
+        unread += sorted(target.rglob("*.py")) if target.is_dir() else [target]
     seen: set[Path] = set()
-    while todo:
-        path = todo.pop()
+    while unread:
+        path = unread.pop()
         if path in seen or not path.is_file():
             continue
         seen.add(path)
-        todo += _imported_files(path, root)
+        unread += _imported_files(path, root)
     return seen
 
 

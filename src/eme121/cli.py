@@ -83,12 +83,9 @@ def check_typed(model, assignment) -> None:
     try:
         info.check(value)
     except ParameterError:
-        deg = math.degrees
-        lo = "(" if info.strict_low or info.low == -math.inf else "["
-        hi = ")" if info.strict_high or info.high == math.inf else "]"
         raise ParameterError(
-            f"{info.name} ({info.meaning}) must be in {lo}{deg(info.low):g}, {deg(info.high):g}{hi} "
-            f"deg, got {assignment.typed_value:g} deg") from None
+            f"{info.name} ({info.meaning}) must be in {info.range_text(180.0 / math.pi, 'deg')}, "
+            f"got {assignment.typed_value:g} deg") from None
 
 
 def positive_int(text: str) -> int:

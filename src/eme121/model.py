@@ -49,11 +49,14 @@ class Param:
     strict_low: bool = True
     strict_high: bool = True
 
-    def range_text(self) -> str:
+    def range_text(self, scale: float = 1.0, unit: str | None = None) -> str:
+        """The valid range, "(0, inf) kg"; ``scale`` and ``unit`` show it in another unit
+        (``range_text(180 / pi, "deg")`` for an angle typed in degrees)."""
         lo = "(" if self.strict_low or self.low == -math.inf else "["
         hi = ")" if self.strict_high or self.high == math.inf else "]"
-        unit = f" {self.unit}" if self.unit else ""
-        return f"{lo}{_fmt(self.low)}, {_fmt(self.high)}{hi}{unit}"
+        unit = self.unit if unit is None else unit
+        unit = f" {unit}" if unit else ""
+        return f"{lo}{_fmt(self.low * scale)}, {_fmt(self.high * scale)}{hi}{unit}"
 
     def check(self, value) -> float:
         try:

@@ -86,10 +86,10 @@ def checked(model_id: str | None = None, *, workers: int | None = None) -> list[
     per core, or ``workers``; each takes whole models, and stores what it checks), when there
     are enough of them to pay for the pool; then every result is read back here. Where no pool
     can be had, or caching is off, they are checked here, one after the other."""
-    todo = [e for e in entries(model_id) if results_dir() is not None and cached(e) is None]
-    by_model = sorted({e.model for e in todo}, key=lambda m: -sum(e.model == m for e in todo))
+    unchecked = [e for e in entries(model_id) if results_dir() is not None and cached(e) is None]
+    by_model = sorted({e.model for e in unchecked}, key=lambda m: -sum(e.model == m for e in unchecked))
     workers = min(workers or os.cpu_count() or 1, len(by_model))
-    if len(todo) >= PARALLEL_FROM and workers > 1:
+    if len(unchecked) >= PARALLEL_FROM and workers > 1:
         _check_in_pool(by_model, workers)
     return [check(e) for e in entries(model_id)]
 
