@@ -9,8 +9,9 @@ For every model, each in fresh Python processes (so nothing is shared in memory)
            user's cache (the first call, untimed, fills it: derivation and numba compilation),
            wall time of the whole command; issue 7 asks for under 2 s
 
-and, once, the imports the CLI cannot avoid (numpy, sympy, numba) in a bare process, as the
-floor beside them. Times are the median of ``ROUNDS`` runs; a measurement, not a test.
+and, once, the imports the CLI cannot avoid (numpy, numba; sympy is imported only where a
+derivation runs, see eme121.lazymodule) in a bare process, as the floor beside them. Times are
+the median of ``ROUNDS`` runs; a measurement, not a test.
 """
 from __future__ import annotations
 
@@ -24,7 +25,7 @@ import time
 ROUNDS = 3
 BIND = "import time; t=time.perf_counter(); from eme121 import models; models.get({mid!r}).bind(); " \
        "print(time.perf_counter()-t)"
-FLOOR = "import time; t=time.perf_counter(); import numpy, sympy, numba; print(time.perf_counter()-t)"
+FLOOR = "import time; t=time.perf_counter(); import numpy, numba; print(time.perf_counter()-t)"
 
 
 def timed(code, env):
@@ -45,7 +46,7 @@ def main():
     ids = sys.argv[1:] or models.ids()
     base = dict(os.environ)
     floor = statistics.median(timed(FLOOR, base) for _ in range(ROUNDS))
-    print(f"imports numpy + sympy + numba in a bare process: {floor:.2f} s (the CLI's floor)\n")
+    print(f"imports numpy + numba in a bare process: {floor:.2f} s (the CLI's floor)\n")
     print(f"{'model':15s} {'derive':>8s} {'cached':>8s} {'cli 2nd':>8s}")
     worst = 0.0
     with tempfile.TemporaryDirectory() as tmp:

@@ -24,7 +24,7 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-import sympy as sp
+from .lazymodule import sympy as sp
 
 PACKAGE = "eme121"
 
@@ -42,7 +42,7 @@ def cache_dir() -> Path | None:
 def source_key() -> str:
     """A hash of every file of the package and of the Python and sympy versions."""
     digest = hashlib.sha256()
-    digest.update(f"python {sys.version}\nsympy {sp.__version__}\n".encode())
+    digest.update(f"python {sys.version}\nsympy {_sympy_version()}\n".encode())
     root = resources.files(PACKAGE)
     files = sorted(_walk(Path(str(root))), key=lambda p: p.as_posix())
     for path in files:
@@ -57,12 +57,20 @@ DERIVATION_ROOTS = ("models", "model.py", "mechanics.py", "cache.py")
 
 
 @lru_cache(maxsize=1)
+def _sympy_version() -> str:
+    # from the installed distribution's metadata: importing sympy for its __version__ would cost
+    # the fast path the 0.4 s the key exists to save
+    from importlib.metadata import version
+
+    return version("sympy")
+
+
 def derivation_key() -> str:
     """A hash of the package modules the derivations can reach (see the module docstring) and
     of the Python and sympy versions: the key of the cached numeric forms."""
     root = Path(str(resources.files(PACKAGE)))
     digest = hashlib.sha256()
-    digest.update(f"python {sys.version}\nsympy {sp.__version__}\n".encode())
+    digest.update(f"python {sys.version}\nsympy {_sympy_version()}\n".encode())
     for path in sorted(reachable_modules(root), key=lambda p: p.as_posix()):
         digest.update(path.relative_to(root).as_posix().encode() + b"\0")
         digest.update(path.read_bytes() + b"\0")

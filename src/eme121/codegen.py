@@ -17,11 +17,8 @@ import sys
 import tempfile
 import types
 
-import sympy as sp
-from sympy.printing.numpy import NumPyPrinter
-from sympy.printing.pycode import PythonCodePrinter
-
 from . import cache
+from .lazymodule import sympy as sp
 
 
 def _function(name, params, exprs, printer, *, as_array, rows=None):
@@ -69,6 +66,10 @@ def source(model) -> str:
         exprs = [sp.sympify(e) for e in exprs]
         check_free(exprs, allowed, what)
         return [e.xreplace(swap) for e in exprs]
+
+    # the printers are imported here, where the numerics are written, not when they are loaded
+    from sympy.printing.numpy import NumPyPrinter
+    from sympy.printing.pycode import PythonCodePrinter
 
     scalar = PythonCodePrinter({"fully_qualified_modules": True})
     vector = NumPyPrinter({"fully_qualified_modules": True})

@@ -27,10 +27,9 @@ from functools import lru_cache
 from importlib import resources
 
 import numpy as np
-import sympy as sp
-from sympy.printing.pycode import PythonCodePrinter
 
 from . import cache
+from .lazymodule import sympy as sp
 
 MARKER = "# --- TEMPLATE:"
 
@@ -53,6 +52,8 @@ def _source_of(name, args, exprs):
     swap[t] = sp.Symbol("t")
     exprs = [sp.sympify(e).xreplace(swap) for e in exprs]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("c_"))
+    from sympy.printing.pycode import PythonCodePrinter  # here: loading compiled code needs none
+
     printer = PythonCodePrinter({"fully_qualified_modules": True})
     lines = ["@numba.njit(cache=True)", f"def {name}(t, y, p, out):"]
     for sym, value in replacements:

@@ -17,9 +17,8 @@ states (all below 1e-9).
 """
 from __future__ import annotations
 
-import sympy as sp
-from sympy.physics import mechanics as me
-
+from .lazymodule import mechanics as me
+from .lazymodule import sympy as sp
 from .mechanics import Agreement, is_zero, max_numeric_difference, to_plain
 
 t = me.dynamicsymbols._t

@@ -16,11 +16,17 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-import sympy as sp
+
+from .lazymodule import sympy as sp
 
 # sympy.physics.mechanics is imported where a derivation needs it, not here: importing it costs
 # more than sympy itself, and the command line's cached fast path needs none of it
-t = sp.Symbol("t")  # the time symbol of sympy.physics.mechanics' dynamicsymbols (dynamicsymbols._t)
+
+
+def time_symbol():
+    """The time symbol of sympy.physics.mechanics' dynamicsymbols (``dynamicsymbols._t``, a plain
+    ``Symbol("t")``): a function, not a module constant, so importing this module imports no sympy."""
+    return sp.Symbol("t")
 
 
 # --- plain symbols for the numerics ------------------------------------------------------------
@@ -45,8 +51,8 @@ def to_plain(expr, q):
     qs, qds, qdds = plain_symbols(q)
     mapping = {}
     for x, s, sd, sdd in zip(q, qs, qds, qdds):
-        mapping[x.diff(t, 2)] = sdd
-        mapping[x.diff(t)] = sd
+        mapping[x.diff(time_symbol(), 2)] = sdd
+        mapping[x.diff(time_symbol())] = sd
         mapping[x] = s
     from sympy.physics.mechanics import msubs
 
@@ -117,7 +123,7 @@ class EquationsOfMotion:
 
     @property
     def qdd(self):
-        return tuple(x.diff(t, 2) for x in self.q)
+        return tuple(x.diff(time_symbol(), 2) for x in self.q)
 
     @property
     def unknowns(self) -> list:
@@ -267,7 +273,7 @@ def lagrange(lagrangian, q, *, forcelist=None, frame=None, nonholonomic=(), mult
     rename = dict(zip(lams, names))
     eqs = [e.xreplace(rename) for e in eqs]
     lams = list(names)
-    eqs += [sp.expand(sp.diff(c, t)) for c in nonholonomic]
+    eqs += [sp.expand(sp.diff(c, time_symbol())) for c in nonholonomic]
     return EquationsOfMotion("Lagrange", tuple(q), tuple(sp.expand(e) for e in eqs),
                              reactions=tuple(lams))
 

@@ -25,12 +25,18 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-import sympy as sp
 
 from .errors import ParameterError
-from .mechanics import Agreement, EquationsOfMotion, FirstOrder
+from .lazymodule import sympy as sp
+from .mechanics import Agreement, EquationsOfMotion, FirstOrder, time_symbol
 
-T_SYMBOL = sp.Symbol("t")
+
+def __getattr__(name):
+    # T_SYMBOL (sympy's time symbol) is made on first use, so importing this module imports no
+    # sympy (see eme121.lazymodule); inside the package, mechanics.time_symbol() is called instead
+    if name == "T_SYMBOL":
+        return time_symbol()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 @dataclass(frozen=True)
@@ -477,7 +483,7 @@ class NumericForm:
 
     def namespace(self) -> dict:
         """Names a declaration may use: states, parameters, ``t`` and the outputs."""
-        names = {str(s): s for s in (T_SYMBOL, *self.states, *self.params)}
+        names = {str(s): s for s in (time_symbol(), *self.states, *self.params)}
         names.update(self.outputs)
         return names
 

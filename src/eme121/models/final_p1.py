@@ -29,9 +29,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,
@@ -40,16 +40,18 @@ from ..mechanics import (
     newton,
     plain_symbols,
     rate_along,
+    time_symbol,
     to_plain,
 )
-from ..model import T_SYMBOL, Derivation, Display, Model, Param
+from ..model import Derivation, Display, Model, Param
 
 RANGES = {"theta": (-math.pi, math.pi), "theta_dot": (-3, 3), "x_dot": (-3, 3), "x": (-1, 1),
           "F": (-5, 5), "x_ddot": (-3, 3), "theta_ddot": (-3, 3)}
 
 
-def forcing(F0, Omega, n_cycles, t=T_SYMBOL):
+def forcing(F0, Omega, n_cycles, t=None):
     """The burst F0 sin(Omega t) for 0 <= t < 2 pi n_cycles / Omega, zero after."""
+    t = time_symbol() if t is None else t
     return sp.Piecewise((F0 * sp.sin(Omega * t), t < 2 * sp.pi * n_cycles / Omega), (0, True))
 
 

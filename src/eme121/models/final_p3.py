@@ -21,9 +21,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..geometry import Circle, Polyline
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,

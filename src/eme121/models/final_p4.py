@@ -26,14 +26,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..geometry import Polyline3D
-from ..mechanics import EquationsOfMotion, FirstOrder, agreement, euler, lagrange, plain_symbols
+from ..lazymodule import sympy as sp
+from ..mechanics import EquationsOfMotion, FirstOrder, agreement, euler, lagrange, plain_symbols, time_symbol
 from ..model import Derivation, Display, Model, Param
 
 G = 9.81
-t = sp.Symbol("t")  # dynamicsymbols' time symbol
 RANGES = {"psi": (-math.pi, math.pi), "psi_dot": (-5, 5)}
 
 
@@ -63,6 +62,7 @@ def cylinder_inertia(M, R, h):
 def derive() -> Derivation:
     from sympy.physics import mechanics as me  # here, not at import: see mechanics.py
 
+    t = time_symbol()  # dynamicsymbols' time symbol
     psi, phi = me.dynamicsymbols("psi phi")
     M, R, h, L, w0, g = sp.symbols("M R h L omega0 g", positive=True)
     F_t, F_r, N_n, Q_x, Q_y, Q_z = sp.symbols("F_t F_r N_n Q_x Q_y Q_z", real=True)

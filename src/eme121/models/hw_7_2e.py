@@ -46,11 +46,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..errors import ParameterError
 from ..geometry import Polyline3D
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     Agreement,
     EquationsOfMotion,
@@ -62,11 +62,11 @@ from ..mechanics import (
     max_numeric_difference,
     plain_symbols,
     solve_trig_rational,
+    time_symbol,
     to_plain,
 )
 from ..model import Derivation, Display, Model, Param
 
-t = me.dynamicsymbols._t
 RANGES = {
     "p": (-3.0, 3.0), "q": (-3.0, 3.0), "r": (-3.0, 3.0),
     "e0": (-1.0, 1.0), "e1": (-1.0, 1.0), "e2": (-1.0, 1.0), "e3": (-1.0, 1.0),
@@ -84,6 +84,7 @@ def _inertia_symbols():
 
 
 def derive() -> Derivation:
+    t = time_symbol()  # dynamicsymbols' time symbol (me.dynamicsymbols._t)
     I1, I2, I3 = _inertia_symbols()
     Omega, Imp, k = sp.symbols("Omega Imp k", real=True)
     rates = me.dynamicsymbols("p q r")
@@ -229,7 +230,7 @@ def _dyn(exprs, q):
     qs, qds, _ = plain_symbols(q)
     back = {}
     for x, s, sd in zip(q, qs, qds):
-        back[sd] = x.diff(t)
+        back[sd] = x.diff(time_symbol())
         back[s] = x
     return [sp.sympify(e).xreplace(back) for e in exprs]
 

@@ -49,10 +49,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,
@@ -62,10 +62,11 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
     trig_canonical,
 )
-from ..model import T_SYMBOL, Condition, Derivation, Display, Example, Model, Param, StateLimit
+from ..model import Condition, Derivation, Display, Example, Model, Param, StateLimit
 
 G = 9.81  # standard gravity to three figures (the document gives no number)
 
@@ -80,8 +81,9 @@ RANGES = {"x": (-1.0, 1.0), "theta": (-math.pi, math.pi), "x_dot": (-3, 3),
           "theta_dot": (-3, 3), "F": (-5, 5), "x_ddot": (-3, 3), "theta_ddot": (-3, 3)}
 
 
-def forcing(F0, t_off, t=T_SYMBOL):
+def forcing(F0, t_off, t=None):
     """The push: the half sine F0 sin(pi t / t_off) while 0 <= t < t_off, zero after."""
+    t = time_symbol() if t is None else t
     return sp.Piecewise((F0 * sp.sin(sp.pi * t / t_off), t < t_off), (0, True))
 
 

@@ -51,11 +51,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..errors import ParameterError
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,
@@ -65,10 +65,11 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
     trig_canonical,
 )
-from ..model import T_SYMBOL, Condition, Derivation, Display, Example, Model, Param
+from ..model import Condition, Derivation, Display, Example, Model, Param
 
 G_DEFAULT = 9.81  # standard gravity to three figures (the document gives no number)
 
@@ -76,8 +77,9 @@ RANGES = {"theta": (-math.pi, math.pi), "theta_dot": (-3, 3), "x": (-1, 1), "x_d
           "F": (-5, 5), "x_ddot": (-3, 3), "theta_ddot": (-3, 3), "t": (0, 2)}
 
 
-def forcing(F0, t_off, t=T_SYMBOL):
+def forcing(F0, t_off, t=None):
     """The push: the half sine F0 sin(pi t / t_off) for 0 <= t < t_off, zero after."""
+    t = time_symbol() if t is None else t
     return sp.Piecewise((F0 * sp.sin(sp.pi * t / t_off), t < t_off), (0, True))
 
 

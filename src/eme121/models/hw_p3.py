@@ -38,10 +38,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,
@@ -51,10 +51,10 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
 )
 from ..model import (
-    T_SYMBOL,
     Condition,
     Derivation,
     Display,
@@ -71,8 +71,9 @@ RANGES = {"theta": (-math.pi, math.pi), "theta_dot": (-3, 3), "r_dot": (-3, 3), 
           "theta_ddot": (-3, 3), "T": (-5, 5), "N": (-5, 5)}
 
 
-def forcing(F0, Omega, n_cycles, t=T_SYMBOL):
+def forcing(F0, Omega, n_cycles, t=None):
     """The burst F0 sin(Omega t) for 0 <= t < 2 pi n_cycles / Omega, zero after."""
+    t = time_symbol() if t is None else t
     return sp.Piecewise((F0 * sp.sin(Omega * t), t < 2 * sp.pi * n_cycles / Omega), (0, True))
 
 

@@ -52,10 +52,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..geometry import Circle, Polyline
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,
@@ -63,9 +63,10 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
 )
-from ..model import T_SYMBOL, Derivation, Display, Example, Model, Param, StateLimit
+from ..model import Derivation, Display, Example, Model, Param, StateLimit
 
 G = 9.81  # standard gravity to three figures (the document gives no number)
 GUIDE = 2.0  # the guide reaches 2 m above and below the block's start (m)
@@ -74,8 +75,9 @@ RANGES = {"theta": (-math.pi, math.pi), "theta_dot": (-3, 3), "x_dot": (-3, 3), 
           "F": (-50, 50), "x_ddot": (-3, 3), "theta_ddot": (-3, 3)}
 
 
-def forcing(M, m, g, s, F0, Omega, n_cycles, t=T_SYMBOL):
+def forcing(M, m, g, s, F0, Omega, n_cycles, t=None):
     """F(t) = s (M + m) g + F0 sin(Omega t) for 0 <= t < 2 pi n_cycles / Omega, then s (M + m) g."""
+    t = time_symbol() if t is None else t
     burst = sp.Piecewise((F0 * sp.sin(Omega * t), t < 2 * sp.pi * n_cycles / Omega), (0, True))
     return s * (M + m) * g + burst
 

@@ -52,11 +52,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
-from sympy.physics import mechanics as me
 
 from ..errors import ParameterError
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import mechanics as me
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,
@@ -65,9 +65,10 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
 )
-from ..model import T_SYMBOL, Condition, Derivation, Display, Example, Model, Param
+from ..model import Condition, Derivation, Display, Example, Model, Param
 
 G = 9.81  # standard gravity to three figures (the document gives no number)
 
@@ -76,8 +77,9 @@ RANGES = {"theta": (-3.0, 3.0), "theta_dot": (-5.0, 5.0), "x": (-1.0, 1.0),
           "F": (-20.0, 20.0), "t": (0.0, 2.0), "b": (0.0, 5.0)}
 
 
-def forcing(F0, t_f, t=T_SYMBOL):
+def forcing(F0, t_f, t=None):
     """The push F0 sin^2(pi t / t_f) for 0 <= t < t_f, zero after."""
+    t = time_symbol() if t is None else t
     return sp.Piecewise((F0 * sp.sin(sp.pi * t / t_f) ** 2, t < t_f), (0, True))
 
 

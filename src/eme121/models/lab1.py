@@ -15,9 +15,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,

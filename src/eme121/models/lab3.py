@@ -33,10 +33,10 @@ import math
 from functools import cached_property
 
 import numpy as np
-import sympy as sp
 
 from ..errors import ParameterError, SimulationError
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,

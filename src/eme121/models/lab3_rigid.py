@@ -10,8 +10,7 @@ from __future__ import annotations
 
 import math
 
-import sympy as sp
-
+from ..lazymodule import sympy as sp
 from ..mechanics import agreement, euler, first_order, lagrange, plain_symbols, to_plain
 from ..model import Derivation, Display, Model, Param
 from .lab3 import (

@@ -46,10 +46,10 @@ import math
 from functools import lru_cache
 
 import numpy as np
-import sympy as sp
 
 from ..errors import ParameterError
 from ..geometry import Polyline
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     Agreement,
     EquationsOfMotion,
@@ -60,10 +60,11 @@ from ..mechanics import (
     lagrange,
     max_numeric_difference,
     newton,
+    time_symbol,
     to_plain,
     trig_canonical,
 )
-from ..model import T_SYMBOL, Condition, Derivation, Display, Example, Model, Param
+from ..model import Condition, Derivation, Display, Example, Model, Param
 
 # where random values are drawn for symbolic-numeric checks (U > 0: the slip angles divide by U)
 RANGES = {
@@ -312,7 +313,7 @@ def substitutions(m, Iz, a, b, Cf, Cr, delta):
     bb = L / (1 + ab)
     aa = L - bb
     return {Iz: m * aa * bb / 2, Cr: ku * (aa / bb) * Cf, a: aa, b: bb,
-            delta: delta0 * sp.sin(2 * sp.pi * f * T_SYMBOL)}
+            delta: delta0 * sp.sin(2 * sp.pi * f * time_symbol())}
 
 
 def u_critical(p) -> float:

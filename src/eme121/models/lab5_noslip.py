@@ -18,8 +18,7 @@ from __future__ import annotations
 
 import math
 
-import sympy as sp
-
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,

@@ -41,10 +41,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..errors import ParameterError
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     FirstOrder,

@@ -41,9 +41,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import sympy as sp
 
 from ..geometry import Circle, Polyline, spring
+from ..lazymodule import sympy as sp
 from ..mechanics import (
     EquationsOfMotion,
     agreement,
@@ -52,10 +52,11 @@ from ..mechanics import (
     lagrange,
     newton,
     plain_symbols,
+    time_symbol,
     to_plain,
     trig_canonical,
 )
-from ..model import T_SYMBOL, Condition, Derivation, Display, Example, Model, Param
+from ..model import Condition, Derivation, Display, Example, Model, Param
 
 G = 9.81
 
@@ -72,8 +73,9 @@ RANGES = {
 }
 
 
-def torque_profile(tau0, t_off, t=T_SYMBOL):
+def torque_profile(tau0, t_off, t=None):
     """tau(t): tau0 while t < t_off, then 0 (the torque switched off)."""
+    t = time_symbol() if t is None else t
     return tau0 * sp.Piecewise((1, t < t_off), (0, True))
 
 
