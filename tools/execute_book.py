@@ -10,10 +10,16 @@ Then every notebook listed in ``_toc.yml`` that is not cached for this source is
 a pool of one process per core (each in its own folder, as the build would), and the time each
 took is written to the report (``_build/execution-times.txt``) and printed. Both builds then
 take every notebook from the cache: each is executed once per change of code or source.
+
+A notebook that ``make test`` (nbval) has already run whole and passed for this source is not
+executed again: its record (``_build/nbval-executed``, written by ``tests/nbval_record.py``) is put
+in the cache as it is, once jupyter-cache has checked that its code cells are the notebook's. So a
+CI run (tests, then the book) executes each notebook once.
 """
 from __future__ import annotations
 
 import argparse
+import json
 import re
 import shutil
 import sys
@@ -25,6 +31,7 @@ CACHE = ROOT / "_build" / ".jupyter_cache"
 KEY_FILE = CACHE.parent / "jupyter_cache.source-key"
 TIMEOUT = 900  # s, as _config.yml's execute.timeout
 LAST = ("errata.ipynb",)  # executed after the others
+TESTED = ROOT / "_build" / "nbval-executed"  # nbval's executions (tests/nbval_record.py)
 
 
 def toc_notebooks():
@@ -46,6 +53,39 @@ def tie_cache_to_source():
     return False
 
 
+def adopt_tested(cache, notebooks, key) -> list[str]:
+    """Cache the notebooks nbval ran whole for this source key; returns their paths."""
+    import nbformat
+    from jupyter_cache.base import CacheBundleIn, NbValidityError
+
+    adopted = []
+    for nb in notebooks:
+        record = TESTED / (nb.relative_to(ROOT).as_posix() + ".json")
+        if not record.is_file() or cache.get_cached_project_nb(str(nb)) is not None:
+            continue
+        try:
+            data = json.loads(record.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            continue  # a record being written or damaged: execute instead
+        if data.get("source_key") != key:
+            continue
+        executed = nbformat.from_dict(data["notebook"])
+        # the code the tests ran must be the notebook's now: jupyter-cache's own hash (its code
+        # cells and kernel), compared with the file on disk
+        now = nbformat.read(str(nb), as_version=4)
+        if cache.create_hashed_notebook(executed)[1] != cache.create_hashed_notebook(now)[1]:
+            continue
+        bundle = CacheBundleIn(executed, str(nb), data={"execution_seconds": data["seconds"],
+                                                         "executed_by": "nbval"})
+        try:
+            # check_validity: the cells were all run, in order (execution counts 1, 2, ...)
+            cache.cache_notebook_bundle(bundle, check_validity=True, overwrite=True)
+        except NbValidityError:
+            continue
+        adopted.append(str(nb))
+    return adopted
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--report", default=str(ROOT / "_build" / "execution-times.txt"))
@@ -65,9 +105,11 @@ def main(argv=None) -> int:
     notebooks = toc_notebooks()
     for nb in notebooks:
         cache.add_nb_to_project(str(nb))
+    adopted = adopt_tested(cache, notebooks, KEY_FILE.read_text().strip())
     stale = [r.uri for r in cache.list_unexecuted()]
     print(f"execute_book: {len(stale)} of {len(notebooks)} notebooks to execute"
-          f"{' (package source changed: cache emptied)' if emptied else ''}", flush=True)
+          f"{' (package source changed: cache emptied)' if emptied else ''}"
+          f"{f'; {len(adopted)} taken from the tests' if adopted else ''}", flush=True)
     start = time.perf_counter()
     # the errata page reads the check results the chapters stored (eme121.errata.results): run
     # it after them, when its 804 checks are cached (5 s instead of 45 s)
@@ -89,7 +131,8 @@ def main(argv=None) -> int:
         record = cache.get_cached_project_nb(str(nb))
         seconds = record.data.get("execution_seconds") if record else None
         shown = f"{seconds:7.1f} s" if seconds is not None else "      ? s"
-        lines.append(f"{shown}  {nb.relative_to(ROOT)}")
+        by = "  (run by nbval in make test)" if record and record.data.get("executed_by") else ""
+        lines.append(f"{shown}  {nb.relative_to(ROOT)}{by}")
     total = sum(float(line.split()[0]) for line in lines if line.split()[0] != "?")
     lines.append(f"{total:7.1f} s  in all (executed on this source); wall time now {wall:.1f} s "
                  f"for {len(stale)} notebook(s) over the core pool")
