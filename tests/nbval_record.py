@@ -84,7 +84,7 @@ class Recorder:
         if set(outputs) != set(range(len(cells))) or any(o is None for o in outputs.values()):
             return None
         for number, cell in enumerate(cells, start=1):
-            cell.outputs = [_plain(o, number) for o in outputs[number - 1]]
+            cell.outputs = _joined_streams([_plain(o, number) for o in outputs[number - 1]])
             cell.execution_count = number
         try:
             path = record_path(notebook)
@@ -119,6 +119,20 @@ _running: list = []  # the nbval cell being run, if any
 
 def _is_nbval_cell(item) -> bool:
     return type(item).__name__ == "IPyNbCell" and hasattr(item, "test_outputs")
+
+
+def _joined_streams(outputs) -> list:
+    """Adjacent stream outputs of one name joined, as nbclient (the build's executor) stores them:
+    a print flushed in two messages is one output, not two blocks on the page."""
+    joined = []
+    for out in outputs:
+        last = joined[-1] if joined else None
+        if (out.get("output_type") == "stream" and last is not None
+                and last.get("output_type") == "stream" and last.get("name") == out.get("name")):
+            joined[-1] = dict(last, text=last["text"] + out["text"])
+        else:
+            joined.append(out)
+    return joined
 
 
 def _plain(output, number) -> dict:

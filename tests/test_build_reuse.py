@@ -102,10 +102,12 @@ def test_a_record_of_another_source_or_code_or_a_failed_cell_is_not_adopted(book
 
 
 def test_nbval_run_records_the_outputs_in_the_order_they_came(tmp_path):
-    """A real nbval run (a kernel) on a cell that prints, shows, prints: nbval compares the
-    streams merged, the record keeps them where they were, as the build's execution would."""
+    """A real nbval run (a kernel) on a cell that prints (in two flushes), shows, prints: nbval
+    compares the streams merged, the record keeps them where they were and joins the two flushes,
+    as the build's execution (nbclient) stores them."""
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell("print('before')\ndisplay(6 * 7)\nprint('after')")]
+    nb.cells = [nbformat.v4.new_code_cell("import sys, time\nprint('before', end='')\nsys.stdout.flush()\n"
+                                          "time.sleep(0.3)\nprint(' it')\ndisplay(6 * 7)\nprint('after')")]
     path = tmp_path / "order.ipynb"
     nbformat.write(nb, path)
     env = dict(os.environ, EME121_NBVAL_RECORD_ROOT=str(tmp_path),
@@ -118,4 +120,4 @@ def test_nbval_run_records_the_outputs_in_the_order_they_came(tmp_path):
     data = json.loads((tmp_path / "_build" / "nbval-executed" / "order.ipynb.json").read_text())
     outs = data["notebook"]["cells"][0]["outputs"]
     assert [(o["output_type"], o.get("text") or o["data"]["text/plain"]) for o in outs] == [
-        ("stream", "before\n"), ("display_data", "42"), ("stream", "after\n")]
+        ("stream", "before it\n"), ("display_data", "42"), ("stream", "after\n")]
