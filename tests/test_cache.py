@@ -146,3 +146,56 @@ def test_the_keys_change_with_the_source_they_cover(tmp_path):
         assert after[0] != before[0], name
         assert (after[1] != before[1]) == derivation_changes, name
         before = after
+
+
+def _fingerprint(d):
+    """Everything a derivation holds, as exact text: equations, first-order form, energy, outputs,
+    the Lagrangian, the document's symbols, each frame's orientation and each point's velocity in
+    the inertial frame."""
+    import sympy as sp
+
+    def text(x):
+        return sp.srepr(x) if isinstance(x, sp.Basic) or hasattr(x, "_sympy_") else repr(x)
+
+    N = d.frames[0]
+    parts = [*map(text, d.newton.equations), *map(text, d.lagrange.equations),
+             *map(text, d.first_order.rhs), text(d.energy), text(d.lagrangian),
+             d.agreement.symbolic, d.agreement.differences]
+    parts += [(k, text(v)) for k, v in sorted(d.outputs.items())]
+    parts += [(k, text(v)) for k, v in sorted(d.symbols.items())]
+    parts += [(k, text(v)) for k, v in sorted(d.substitutions.items(), key=str)]
+    parts += [(f.name, text(f.dcm(N))) for f in d.frames]
+    parts += [(name, text(p.vel(N).to_matrix(N))) for name, p in sorted(d.points.items())
+              if _velocity_known(p, N)]
+    return parts
+
+
+def _velocity_known(point, frame):
+    try:
+        point.vel(frame)
+    except ValueError:  # a point whose velocity the derivation never set
+        return False
+    return True
+
+
+@pytest.mark.parametrize("mid", models.ids())
+def test_the_stored_derivation_is_the_derived_one(mid, tmp_path, monkeypatch):
+    """The on-disk derivation (pickled) comes back equal, field by field, frames and points too."""
+    d = models.get(mid).derivation
+    monkeypatch.setenv("EME121_CACHE_DIR", str(tmp_path))
+    assert cache.store_object("derivation", mid, d), f"{mid}: its derivation cannot be pickled"
+    back = cache.load_object("derivation", mid)
+    assert type(back) is type(d)
+    assert _fingerprint(back) == _fingerprint(d)
+
+
+def test_a_damaged_stored_derivation_is_derived_again(tmp_path, monkeypatch):
+    monkeypatch.setenv("EME121_CACHE_DIR", str(tmp_path))
+    first = fresh("lab1")
+    assert first.derivation.agreement.symbolic
+    stored = list(tmp_path.glob("derivation-lab1-*.pickle"))
+    assert len(stored) == 1 and cache.derivation_key() in stored[0].name
+    stored[0].write_bytes(b"not a pickle")
+    again = fresh("lab1")
+    assert _fingerprint(again.derivation) == _fingerprint(first.derivation)
+    assert cache.load_object("derivation", "lab1") is not None  # written anew

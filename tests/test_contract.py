@@ -26,7 +26,8 @@ def declarations(model):
 
 @pytest.mark.parametrize("mid", IDS)
 def test_derivations_agree(mid):
-    d = models.get(mid).derivation
+    # derived afresh, not read from the cache: every test run proves the agreement again
+    d = models.get(mid)._derive()
     assert d.agreement.symbolic, d.agreement.differences
     assert d.agreement.max_abs_difference < 1e-9
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import pickle
 import re
 import sys
 import tempfile
@@ -129,11 +130,11 @@ def _walk(folder: Path):
             yield path
 
 
-def _entry(kind: str, name: str) -> Path | None:
+def _entry(kind: str, name: str, suffix: str = ".json") -> Path | None:
     folder = cache_dir()
     if folder is None:
         return None
-    return folder / f"{kind}-{name}-{derivation_key()}.json"
+    return folder / f"{kind}-{name}-{derivation_key()}{suffix}"
 
 
 def load(kind: str, name: str):
@@ -149,17 +150,46 @@ def load(kind: str, name: str):
 
 def store(kind: str, name: str, value) -> None:
     """Write ``value`` (JSON) atomically; a folder that cannot be written is ignored."""
-    path = _entry(kind, name)
+    _write(_entry(kind, name), json.dumps(value).encode("utf-8"))
+
+
+def load_object(kind: str, name: str):
+    """The cached Python object (pickled) of ``kind``/``name`` for this source, or None.
+
+    For what JSON cannot hold: a whole symbolic derivation (sympy expressions, reference frames,
+    points). The pickle is read only from the user's own cache folder, written by this package
+    for this very source and these versions of Python and sympy (the key)."""
+    path = _entry(kind, name, ".pickle")
+    if path is None or not path.is_file():
+        return None
+    try:
+        with path.open("rb") as fh:
+            return pickle.load(fh)
+    except Exception:  # a damaged or unreadable entry (any unpickling error) is the same as none
+        return None
+
+
+def store_object(kind: str, name: str, value) -> bool:
+    """Pickle ``value`` atomically; False (and nothing written) if it cannot be pickled or the
+    folder written."""
+    try:
+        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception:  # a derivation holding something unpicklable is simply not cached
+        return False
+    return _write(_entry(kind, name, ".pickle"), data)
+
+
+def _write(path: Path | None, data: bytes) -> bool:
     if path is None:
-        return
+        return False
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp",
-                                         encoding="utf-8") as fh:
-            json.dump(value, fh)
+        with tempfile.NamedTemporaryFile("wb", dir=path.parent, delete=False, suffix=".tmp") as fh:
+            fh.write(data)
         os.replace(fh.name, path)
     except OSError:
-        return
+        return False
+    return True
 
 
 def prune() -> int:
@@ -168,7 +198,7 @@ def prune() -> int:
     if folder is None or not folder.is_dir():
         return 0
     removed = 0
-    for path in folder.glob("*.json"):
+    for path in [*folder.glob("*.json"), *folder.glob("*.pickle")]:
         if not path.stem.endswith(derivation_key()):
             path.unlink(missing_ok=True)
             removed += 1

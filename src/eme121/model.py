@@ -237,8 +237,18 @@ class Model:
     # -- the contract -------------------------------------------------------------------------
     @cached_property
     def derivation(self) -> Derivation:
-        """The symbolic derivation, done once per process."""
-        return self._derive()
+        """The symbolic derivation: done once per machine for this source (stored pickled in the
+        on-disk cache, :mod:`eme121.cache`, keyed like the numerics), then read (milliseconds
+        instead of up to ~10 s) by every notebook, test and command that needs it.
+        ``_derive()`` derives afresh (the contract tests do, so CI re-proves the agreement)."""
+        from . import cache
+
+        stored = cache.load_object("derivation", self.id)
+        if isinstance(stored, Derivation):
+            return stored
+        derived = self._derive()
+        cache.store_object("derivation", self.id, derived)
+        return derived
 
     @property
     def states(self) -> tuple:
