@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import re
 import shutil
 import sys
@@ -86,6 +87,39 @@ def adopt_tested(cache, notebooks, key) -> list[str]:
     return adopted
 
 
+class _Progress(logging.Filter):
+    """jupyter-cache's workers log "Executing: <path>" and "Execution Successful: <path>" to the
+    multiprocessing logger (with one stderr handler per executor run): each is printed here as
+    one short line with the time since the start, and dropped from the handlers, so a build that
+    runs for minutes says where it is, in a log as well (two lines per notebook)."""
+
+    def __init__(self, start):
+        super().__init__()
+        self.start = start
+
+    def filter(self, record):
+        message = record.getMessage()
+        for prefix, verb in (("Execution Successful: ", "executed"), ("Executing: ", "started")):
+            if message.startswith(prefix):
+                path = Path(message[len(prefix):])
+                shown = path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
+                print(f"execute_book: {verb} {shown} ({time.perf_counter() - self.start:.0f} s)",
+                      flush=True)
+                return False
+        return True  # anything else (a failure) as jupyter-cache writes it
+
+
+def _progress_log(start) -> logging.Logger:
+    """The executor's logger: at INFO, so jupyter-cache sets its workers' log to REPORT, whose
+    lines :class:`_Progress` shows (the forked workers inherit the filter)."""
+    import multiprocessing
+
+    multiprocessing.get_logger().addFilter(_Progress(start))
+    log = logging.getLogger("execute_book")
+    log.setLevel(logging.INFO)
+    return log
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--report", default=str(ROOT / "_build" / "execution-times.txt"))
@@ -111,13 +145,14 @@ def main(argv=None) -> int:
           f"{' (package source changed: cache emptied)' if emptied else ''}"
           f"{f'; {len(adopted)} taken from the tests' if adopted else ''}", flush=True)
     start = time.perf_counter()
+    log = _progress_log(start)
     # the errata page reads the check results the chapters stored (eme121.errata.results): run
     # it after them, when its 804 checks are cached (5 s instead of 45 s)
     last = [u for u in stale if Path(u).name in LAST]
     for batch in ([u for u in stale if u not in last], last):
         if not batch:
             continue
-        executor = load_executor("local-parallel", cache=cache)
+        executor = load_executor("local-parallel", cache=cache, logger=log)
         result = executor.run_and_cache(filter_uris=batch, timeout=TIMEOUT)
         failed = result.excepted + result.errored
         if failed:
