@@ -1,8 +1,13 @@
-"""An offline explorer in a real browser (Debian's headless chromium, when installed): the page
-as the site serves it (BokehJS from its own _static, over http on 127.0.0.1), every slider moved
-through the page contract changes the plotted data, no console error, no request elsewhere."""
+"""Offline explorers in a real browser (Debian's headless chromium, when installed), on pages laid
+out as the site's: a chapter page at depth 2 under a prefix (``/site/book/04-labs/``), its head
+holding the sphinx extension's JSON with BokehJS's urls relative to the page, BokehJS in the
+site's own ``_static``. Nothing of BokehJS is fetched until an explorer comes near the viewport
+or its button is clicked; then both bundles once for the page's two explorers, and every slider
+moved through the page contract changes the plotted data. The same page works from file://; a
+page whose BokehJS is missing, or that has none (a notebook front end), says so in words."""
 import functools
 import http.server
+import json
 import shutil
 import threading
 import time
@@ -24,24 +29,50 @@ SPEC = es.Spec("lab1",
                ((es.T, es.Series("theta", "θ (deg)", es.DEG)),
                 (es.Series("theta", "θ (deg)", es.DEG), es.Series("r", "r (m)"))),
                3.0, n_points=61)
+# a second explorer on the same page: the two share one load of BokehJS
+SPEC2 = es.Spec("midterm_p1", (es.Slider("theta0", (5, 45), "deg", es.DEG, 5),),
+                ((es.T, es.Series("N", "N (N)")),), 0.6, n_points=61)
+PAGE = "book/04-labs/lab"
+SPACER = '<div style="height:5000px">the chapter text, far above the explorers</div>'
+BOKEH = "Array.from(new Set(performance.getEntriesByType('resource').map(e => e.name)))" \
+        ".filter(u => /eme121-bokeh|nowhere/.test(u))"
+
+
+def pathto(other, resource=True):
+    from sphinx.util.osutil import relative_uri
+
+    return relative_uri(PAGE + ".html", other)
+
+
+def write_page(site: Path, name: str, config: str | None, body: str) -> Path:
+    head = (f'<script id="{ext.CONFIG_ID}" type="application/json">{config}</script>'
+            if config is not None else "")
+    path = site / "book" / "04-labs" / f"{name}.html"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><link rel='icon' href='data:,'>"
+                    f"{head}</head><body>{body}</body></html>", encoding="utf-8")
+    return path
 
 
 @pytest.fixture(scope="module")
 def site(tmp_path_factory):
-    root = tmp_path_factory.mktemp("site")
+    """The site under a prefix: ``http://127.0.0.1:<port>/site/...``; yields (base url, folder)."""
+    top = tmp_path_factory.mktemp("served")
+    site = top / "site"
     for source, name in zip(ext.bokeh_files(), ext.static_names()):
-        (root / "_static" / name).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(source, root / "_static" / name)
-    page = es.offline_explorer(models.get("lab1"), SPEC).html
-    head = "".join(f'<script src="_static/{n}"></script>' for n in ext.static_names())
-    (root / "index.html").write_text(f"<!doctype html><html><head><meta charset='utf-8'>"
-                                     f"<link rel='icon' href='data:,'>{head}</head>"
-                                     f"<body>{page}</body></html>", encoding="utf-8")
-    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(root))
+        (site / "_static" / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(source, site / "_static" / name)
+    one = es.offline_explorer(models.get("lab1"), SPEC).html
+    two = es.offline_explorer(models.get("midterm_p1"), SPEC2).html
+    write_page(site, "lab", ext.page_config(pathto), SPACER + one + two)
+    missing = json.dumps({"scripts": ["../../_static/nowhere/bokeh.min.js"], "bytes": 1})
+    write_page(site, "broken", missing, SPACER + one)
+    write_page(site, "bare", None, one)
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(top))
     handler.log_message = lambda *args: None
     server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{server.server_port}/index.html"
+    yield f"http://127.0.0.1:{server.server_port}/site/", site
     server.shutdown()
 
 
@@ -51,25 +82,57 @@ def browser():
     from selenium.webdriver.chrome.service import Service
 
     options = webdriver.ChromeOptions()
-    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1000,1200"):
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1000,1200",
+                "--allow-file-access-from-files"):
         options.add_argument(arg)
     options.binary_location = str(CHROMIUM)
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     driver = webdriver.Chrome(service=Service(str(DRIVER)), options=options)
+    driver.set_script_timeout(60)
     yield driver
     driver.quit()
 
 
-def test_sliders_switch_the_plotted_runs(site, browser):
-    browser.get(site)
-    js = "window.eme121Explorers['lab1']"
+def api(name):
+    return f"window.eme121Explorers[{json.dumps(name)}]"
+
+
+def wait_ready(browser, name, timeout=60):
     start = time.time()
-    while not browser.execute_script(f"return !!({js} && {js}.ready())"):
-        assert time.time() - start < 60, "the explorer was never drawn"
+    while not browser.execute_script(f"return !!({api(name)} && {api(name)}.ready())"):
+        assert time.time() - start < timeout, f"explorer {name} was never drawn"
         time.sleep(0.2)
+
+
+def severe(browser):
+    return [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+
+
+def test_bokehjs_loads_once_when_the_explorers_come_near_and_the_sliders_switch_runs(site, browser):
+    base, _ = site
+    browser.get(base + PAGE + ".html")
+    js = api("lab1")
+    # registered at once, not drawn, nothing of BokehJS fetched while the reader is at the top
+    assert browser.execute_script(f"return {js}.sliders()") == ["f", "theta0"]
+    time.sleep(1.0)
+    assert browser.execute_script(f"return [{js}.ready(), {js}.signature(), typeof Bokeh]") == \
+        [False, "", "undefined"]
+    assert browser.execute_script(f"return {BOKEH}") == []
+    hint = browser.execute_script("return document.querySelector('.eme121-explorer-hint').textContent")
+    mb = sum(f.stat().st_size for f in ext.bokeh_files()) / 1e6
+    assert f"BokehJS, {mb:.1f} MB from this site" in hint
+    with pytest.raises(Exception, match="not drawn yet"):
+        browser.execute_script(f"return {js}.move('f', 1)")
+
+    browser.execute_script("document.querySelector('.eme121-explorer').scrollIntoView()")
+    wait_ready(browser, "lab1")
+    wait_ready(browser, "midterm_p1")
+    # both bundles, in order, once for the two explorers, from the page's relative urls
+    assert browser.execute_script(f"return {BOKEH}") == [base + "_static/" + n for n in ext.static_names()]
     root = browser.find_element("css selector", '.eme121-explorer[data-explorer="lab1"]')
     assert root.get_attribute("data-ready") == "1"
-    assert browser.execute_script(f"return {js}.sliders()") == ["f", "theta0"]
+    assert browser.execute_script("return document.querySelectorAll('.eme121-explorer-load, "
+                                  ".eme121-explorer-note').length") == 0
     seen = {browser.execute_script(f"return {js}.signature()")}
     for name, steps, index in [("f", 1, 2), ("theta0", 1, 1), ("f", -2, 0), ("theta0", 5, 1)]:
         before = browser.execute_script(f"return {js}.signature()")
@@ -84,10 +147,68 @@ def test_sliders_switch_the_plotted_runs(site, browser):
         "return Bokeh.documents.map(d => d.get_model_by_name('lab1:slider:theta0'))"
         ".filter(Boolean)[0].title")
     assert title == "θ(0) = 55 deg"
+    # the other explorer moves its own plots only
+    other = browser.execute_script(f"return {api('midterm_p1')}.signature()")
+    assert browser.execute_script(f"return {api('midterm_p1')}.move('theta0', 1)") == 1
+    assert browser.execute_script(f"return {api('midterm_p1')}.signature()") != other
+    assert browser.execute_script(f"return {js}.signature()") == after
     with pytest.raises(Exception, match="no slider nope"):
         browser.execute_script(f"return {js}.move('nope', 1)")
     hosts = browser.execute_script(
         "return performance.getEntriesByType('resource').map(e => new URL(e.name).host)")
     assert hosts and all(h.startswith("127.0.0.1:") for h in hosts)
-    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
-    assert errors == []
+    assert severe(browser) == []
+
+
+def test_the_button_loads_the_explorer_where_the_reader_is(site, browser):
+    base, _ = site
+    browser.get(base + PAGE + ".html")
+    js = api("lab1")
+    assert browser.execute_script(f"return {js}.ready()") is False
+    # a click without scrolling (a reader who jumped to it, a browser without IntersectionObserver)
+    browser.execute_script("document.querySelector('.eme121-explorer-load').click()")
+    wait_ready(browser, "lab1")
+    assert browser.execute_script("return window.scrollY") == 0
+    assert browser.execute_script(f"return {js}.move('f', 1)") == 2
+    assert severe(browser) == []
+
+
+def test_load_works_from_a_file_url(site, browser):
+    _, folder = site
+    browser.get((folder / (PAGE + ".html")).as_uri())
+    drawn = browser.execute_async_script(
+        f"const done = arguments[0]; {api('lab1')}.load().then(e => done(e.ready()), e => done(String(e)))")
+    assert drawn is True
+    assert browser.execute_script(f"return {api('lab1')}.move('theta0', 1)") == 1
+
+
+def test_a_failed_load_says_so_and_can_be_tried_again(site, browser):
+    base, _ = site
+    browser.get(base + "book/04-labs/broken.html")
+    error = browser.execute_async_script(
+        f"const done = arguments[0]; {api('lab1')}.load().then(() => done('drawn'), e => done(e.message))")
+    assert error == f"BokehJS did not load from {base}_static/nowhere/bokeh.min.js"
+    note = browser.find_element("css selector", ".eme121-explorer-note")
+    assert note.text == f"The explorer could not be loaded: {error}."
+    button = browser.find_element("css selector", ".eme121-explorer-load")
+    assert button.is_enabled() and "Try again" in button.text
+    assert browser.execute_script(f"return {api('lab1')}.ready()") is False
+    # a second try fetches again (the first failure is not cached as the answer)
+    browser.execute_script("document.querySelector('.eme121-explorer-load').click()")
+    time.sleep(1.0)
+    asked = browser.execute_script("return performance.getEntriesByType('resource')"
+                                   ".filter(e => e.name.includes('nowhere')).length")
+    assert asked == 2
+    assert "could not be loaded" in note.text
+    assert [e for e in severe(browser) if "nowhere/bokeh.min.js" in e["message"]]
+
+
+def test_a_page_without_the_sites_bokehjs_says_what_it_needs(site, browser):
+    base, _ = site
+    browser.get(base + "book/04-labs/bare.html")
+    note = browser.find_element("css selector", ".eme121-explorer-note")
+    assert note.text == es.NO_BOKEH
+    assert browser.find_elements("css selector", ".eme121-explorer-load") == []
+    error = browser.execute_async_script(
+        f"const done = arguments[0]; {api('lab1')}.load().then(() => done('drawn'), e => done(e.message))")
+    assert error == es.NO_BOKEH

@@ -1,6 +1,7 @@
 """The offline explorers: the precomputed grid is the engine's runs, the page holds every grid
 point's arrays and nothing from the internet, a bad spec is one clear error, and the Sphinx
-extension serves BokehJS only to the pages that need it."""
+extension tells the pages that need BokehJS where it is (relative to each page) without loading
+it with the page."""
 import json
 import math
 import re
@@ -81,14 +82,23 @@ def test_html_is_offline_and_follows_the_page_contract(explorer):
     page = explorer._repr_html_()
     assert not re.search(r"https?://", page)
     assert 'class="eme121-explorer" data-explorer="lab1"' in page
-    for name in ("sliders()", "move(name, steps)", "signature()", "ready()"):
+    for name in ("sliders()", "move(name, steps)", "signature()", "ready()", "load()"):
         assert name in page
+    # BokehJS is not loaded with the page: no script of the explorer has a src; its loader reads
+    # the page's JSON script (the sphinx extension's) and watches the explorer come near
+    assert not re.search(r"<script[^>]*\bsrc=", page)
+    assert f"document.getElementById({json.dumps(ext.CONFIG_ID)})" in page
+    assert f"rootMargin: {json.dumps(es.ROOT_MARGIN)}" in page
+    # the button holds the plots' place: one row of SMALL's two plots under the sliders
+    style, label = re.search(r'<button type="button" class="eme121-explorer-load" '
+                             r'style="([^"]*)">(.*?)</button>', page).groups()
+    assert style.endswith(";min-height:320px") and "Load the explorer" in label
     # the bokeh document: one slider per spec slider (named for the page's move()), CustomJS on each
     doc = json.dumps(explorer.item)
     assert "lab1:slider:f" in doc and "lab1:slider:theta0" in doc
     assert doc.count('"CustomJS"') >= 1 and "lab1:source:1" in doc
     # the data are inside the page, and nothing ends their script early
-    assert page.count("</script>") == 3
+    assert page.count("</script>") == 3 and page.count("<script") == 3
     # PDF and plain text: one sentence naming the sliders
     assert "offline explorer" in explorer._repr_markdown_()
     assert r"$f$ (0.5, 1 Hz) and $\theta(0)$ (10, 55 deg)" in repr(explorer)
@@ -144,7 +154,20 @@ class FakeApp:
         self.js = []
 
     def add_js_file(self, name, **kw):
-        self.js.append(name)
+        self.js.append((name, kw))
+
+
+def page_pathto(pagename):
+    """The page context's ``pathto(name, 1)`` of a page, as Sphinx's html builder computes it."""
+    from sphinx.util.osutil import relative_uri
+
+    return lambda other, resource=False: relative_uri(pagename + ".html", other)
+
+
+def bokehjs_urls(page: str):
+    """The BokehJS urls a built page's explorer loader will fetch (its JSON script's)."""
+    m = re.search(r'<script id="eme121-bokehjs" type="application/json">(.*?)</script>', page)
+    return m and json.loads(m.group(1))
 
 
 def test_bokehjs_comes_from_the_installed_package():
@@ -157,9 +180,47 @@ def test_bokehjs_comes_from_the_installed_package():
                                   f"eme121-bokeh/bokeh-widgets-{bokeh.__version__}.min.js"]
 
 
-def test_bokehjs_only_on_pages_with_an_explorer(explorer):
+def test_a_page_with_an_explorer_gets_bokehjs_urls_relative_to_it_not_a_script(explorer):
+    import bokeh
+
     app = FakeApp()
-    ext._add_to_explorer_pages(app, "book/x", "page.html", {"body": "<p>no explorer</p>"}, None)
+    ext._add_to_explorer_pages(app, "book/x", "page.html",
+                               {"body": "<p>no explorer</p>", "pathto": page_pathto("book/x")}, None)
     assert app.js == []
-    ext._add_to_explorer_pages(app, "book/y", "page.html", {"body": explorer.html}, None)
-    assert app.js == ext.static_names()
+    ext._add_to_explorer_pages(app, "book/04-labs/04-half-car", "page.html",
+                               {"body": explorer.html, "pathto": page_pathto("book/04-labs/04-half-car")},
+                               None)
+    [(name, kw)] = app.js
+    assert name is None  # inline: no file is fetched with the page
+    assert kw["type"] == "application/json" and kw["id"] == ext.CONFIG_ID
+    config = json.loads(kw["body"])
+    v = bokeh.__version__
+    assert config["scripts"] == [f"../../_static/eme121-bokeh/bokeh-{v}.min.js",
+                                 f"../../_static/eme121-bokeh/bokeh-widgets-{v}.min.js"]
+    assert config["bytes"] == sum(f.stat().st_size for f in ext.bokeh_files())
+    assert 1_000_000 < config["bytes"] < 3_000_000
+
+
+def test_a_sphinx_build_serves_bokehjs_on_demand_at_every_depth(tmp_path, explorer):
+    """A real Sphinx html build of a page at depth 2 and one at the root: the explorer page has
+    no BokehJS script tag, its JSON names the bundles by urls that resolve from that page to the
+    copied files; the root page (no explorer) has neither."""
+    from sphinx.cmd.build import build_main
+
+    src, out = tmp_path / "src", tmp_path / "out"
+    (src / "book" / "04-labs").mkdir(parents=True)
+    (src / "conf.py").write_text('extensions = ["eme121.sphinxext.explorer"]\n')
+    (src / "index.rst").write_text("Root\n====\n\n.. toctree::\n\n   book/04-labs/lab\n")
+    body = "\n".join("   " + line for line in explorer.html.splitlines())
+    (src / "book" / "04-labs" / "lab.rst").write_text(f"Lab\n===\n\n.. raw:: html\n\n{body}\n")
+    assert build_main(["-q", "-b", "html", str(src), str(out)]) == 0
+    page_file = out / "book" / "04-labs" / "lab.html"
+    page = page_file.read_text(encoding="utf-8")
+    assert not re.search(r"<script[^>]*src=\"[^\"]*bokeh", page)
+    config = bokehjs_urls(page)
+    assert [u.split("/")[:3] for u in config["scripts"]] == [["..", "..", "_static"]] * 2
+    for url, source in zip(config["scripts"], ext.bokeh_files()):
+        target = (page_file.parent / url).resolve()
+        assert target.is_file() and target.stat().st_size == source.stat().st_size
+    root = (out / "index.html").read_text(encoding="utf-8")
+    assert bokehjs_urls(root) is None and "eme121-bokeh" not in root

@@ -8,11 +8,21 @@ runs the grid (``sweep``: one call, compiled, parallel; ``simulate`` per point o
 with input switches, which ``sweep`` refuses) and returns an object that is the explorer's HTML
 on the site and one sentence in the PDF.
 
-The page contract (driven by the site's real-browser test): the explorer's root element has class
-``eme121-explorer`` and ``data-explorer="<id>"``; ``window.eme121Explorers[id]`` has
-``sliders()`` (the slider names), ``move(name, steps)`` (moves that slider by whole steps, as a
-user would: the bokeh widget's value changes and its callback fires), ``signature()`` (a string
-that changes whenever the plotted data change) and ``ready()`` (true once bokeh has drawn it).
+BokehJS (1.65 MB) loads on demand, not with the page: the explorer's script fetches it (once per
+page, for all its explorers) when the explorer comes within :data:`ROOT_MARGIN` of the viewport,
+or when the reader clicks the "Load the explorer" button that holds the plots' place. The page
+says where BokehJS is (the sphinx extension's JSON script); a page without it (a notebook front
+end) says in words that the explorer needs the site, and a failed load says so too.
+
+The page contract (driven by the site's real-browser check, ``tools/check_site.py``): the
+explorer's root element has class ``eme121-explorer`` and ``data-explorer="<id>"``;
+``window.eme121Explorers[id]`` exists from the page's load on and has ``sliders()`` (the slider
+names), ``load()`` (a promise: BokehJS fetched if need be and the explorer drawn; it resolves to
+the explorer, or rejects with the reason the note also shows), ``ready()`` (false until bokeh
+has drawn it), ``move(name, steps)`` (moves that slider by whole steps, as a user would: the
+bokeh widget's value changes and its callback fires; an error before it is drawn) and
+``signature()`` (a string that changes whenever the plotted data change; empty before it is
+drawn). Scrolling the explorer into view loads it as ``load()`` does.
 """
 from __future__ import annotations
 
@@ -26,6 +36,8 @@ import numpy as np
 
 from .book import WebOnly
 from .errors import ParameterError
+from .sphinxext.explorer import CONFIG_ID
+from .viewer import _BUTTON_STYLE, _HINT_STYLE, _LABEL_STYLE  # on-demand content looks alike
 
 DEG = math.pi / 180.0  # one degree in rad: a slider or axis in degrees
 MPH = 0.44704  # one mile per hour in m/s
@@ -422,19 +434,93 @@ status.text = p.status === "completed" ? "run completed"
 E.flat = flat;
 """
 
-# the page's side: decode the data, embed the bokeh document, register the test contract
+# BokehJS for every explorer of a page, fetched once for all of them (window.eme121Bokeh): the
+# bundles named by the page's JSON script (the site's sphinx extension writes their urls relative
+# to the page, so the site works from any prefix and from file://), injected one after the other
+# (the widgets bundle needs the core). A failed load can be tried again: what did load is kept.
+_SHARED = r"""
+window.eme121Bokeh = window.eme121Bokeh || (function () {
+  let pending = null;
+  const loaded = new Set();
+  const config = () => {
+    const el = document.getElementById(__CONFIG__);
+    return el ? JSON.parse(el.textContent) : null;
+  };
+  const inject = url => new Promise((resolve, reject) => {
+    const s = document.createElement("script");
+    s.src = url;
+    s.onload = () => { loaded.add(url); resolve(); };
+    s.onerror = () => { s.remove(); reject(new Error("BokehJS did not load from " + s.src)); };
+    document.head.appendChild(s);
+  });
+  return {
+    config: config,
+    // a notebook front end may have BokehJS already (bokeh's output_notebook); the site has the
+    // page's JSON script instead
+    available() { return !!(pending || config() || window.Bokeh); },
+    load() {
+      if (pending) return pending;
+      const c = config();
+      if (!c) return window.Bokeh ? Promise.resolve(window.Bokeh) : Promise.reject(new Error(__NO_BOKEH__));
+      pending = c.scripts.reduce((p, url) => p.then(() => loaded.has(url) || inject(url)),
+                                 Promise.resolve())
+        .then(() => { if (!window.Bokeh) throw new Error("the BokehJS scripts defined no Bokeh");
+                      return window.Bokeh; })
+        .catch(err => { pending = null; throw err; });
+      return pending;
+    },
+  };
+})();
+"""
+
+# one explorer: its data decoded on demand, its bokeh document embedded once BokehJS is there
+# (when it comes near the viewport or its button is clicked), the test contract registered at once
 _LOADER = r"""
 (function () {
   const id = __ID__;
   const root = document.querySelector('.eme121-explorer[data-explorer="' + id + '"]');
   const data = JSON.parse(root.querySelector('script.eme121-explorer-data').textContent);
-  const item = JSON.parse(root.querySelector('script.eme121-explorer-doc').textContent);
   const b64 = s => { const b = atob(s), u = new Uint8Array(b.length);
     for (let i = 0; i < b.length; i++) u[i] = b.charCodeAt(i);
     return new Float32Array(u.buffer); };
   const cache = {};
-  let doc = null;
+  let doc = null, drawing = null, observer = null;
   const model = name => doc && doc.get_model_by_name(id + ":" + name);
+  const note = root.querySelector('.eme121-explorer-note');
+  const button = root.querySelector('.eme121-explorer-load');
+  const say = text => { note.textContent = text; note.hidden = false; };
+  const shared = window.eme121Bokeh;
+  function draw(Bokeh) {
+    // the document's JSON is parsed only now: a reader who never comes here never pays for it
+    const item = JSON.parse(root.querySelector('script.eme121-explorer-doc').textContent);
+    return Bokeh.embed.embed_item(item, root.querySelector('.eme121-explorer-plot').id).then(() => {
+      doc = Bokeh.documents.find(d => d.get_model_by_name(id + ":status")) || null;
+      if (!doc) throw new Error("bokeh drew no document for explorer " + id);
+      button.remove();
+      note.remove();
+      root.setAttribute("data-ready", "1");
+      return E;
+    }, err => {
+      button.remove();  // drawing again would not help: the document itself is at fault
+      say("The explorer could not be drawn: " + err.message + ".");
+      throw err;
+    });
+  }
+  function load() {
+    if (!drawing) {
+      if (observer) observer.disconnect();
+      button.disabled = true;
+      say("Loading the explorer…");
+      drawing = shared.load().then(draw, err => {
+        drawing = null;  // the scripts may load on a second try (a flaky connection)
+        button.disabled = false;
+        button.querySelector('.eme121-explorer-label').textContent = "\u25B6 Try again";
+        say("The explorer could not be loaded: " + err.message + ".");
+        throw err;
+      });
+    }
+    return drawing;
+  }
   const E = {
     data: data, t: b64(data.t), flat: null,
     point(k) { if (!cache[k]) { const p = data.points[k], a = {};
@@ -443,10 +529,11 @@ _LOADER = r"""
       return cache[k]; },
     sliders() { return data.sliders.map(s => s.name); },
     ready() { return doc !== null; },
+    load() { return load(); },
     move(name, steps) {
       const s = model("slider:" + name);
       if (!s) throw new Error(doc ? "explorer " + id + " has no slider " + name +
-        "; sliders: " + E.sliders().join(", ") : "explorer " + id + " is not drawn yet");
+        "; sliders: " + E.sliders().join(", ") : "explorer " + id + " is not drawn yet (load() first)");
       s.value = Math.min(s.end, Math.max(s.start, Math.round(s.value) + Math.round(steps)));
       return s.value;
     },
@@ -459,16 +546,41 @@ _LOADER = r"""
   };
   window.eme121Explorers = window.eme121Explorers || {};
   window.eme121Explorers[id] = E;
-  const note = root.querySelector('.eme121-explorer-note');
-  if (!window.Bokeh) { note.textContent = "This explorer needs the site's BokehJS (build the "
-    + "book); in Jupyter use the live explorer (make lab)."; return; }
-  Bokeh.embed.embed_item(item, root.querySelector('.eme121-explorer-plot').id).then(() => {
-    doc = Bokeh.documents.find(d => d.get_model_by_name(id + ":status")) || null;
-    note.remove();
-    root.setAttribute("data-ready", "1");
-  });
+  if (!shared.available()) { button.remove(); say(__NO_BOKEH__); return; }
+  const c = shared.config();
+  if (c && c.bytes) root.querySelector('.eme121-explorer-hint').textContent =
+    "plots and sliders (BokehJS, " + (c.bytes / 1e6).toFixed(1) + " MB from this site): they load "
+    + "when you scroll here, or now with a click";
+  button.addEventListener("click", () => { load().catch(() => {}); });
+  if ("IntersectionObserver" in window) {
+    observer = new IntersectionObserver(entries => {
+      if (entries.some(e => e.isIntersecting)) load().catch(() => {});
+    }, {rootMargin: __MARGIN__});
+    observer.observe(root);
+  }
 })();
 """
+
+#: how near the viewport an explorer starts loading: about a screen ahead, so a reader scrolling
+#: at reading pace finds it drawn, while the first visit of a page (its top) does not load it
+ROOT_MARGIN = "1000px 0px"
+#: what a page without the site's BokehJS says (a notebook front end, an unbuilt page)
+NO_BOKEH = ("This explorer needs the site's BokehJS (build the book); in Jupyter use the live "
+            "explorer (make lab)")
+#: the drawn explorer's height, about: the sliders and the status line, then the rows of plots
+#: (bokeh_item: 230 px each, two a row); the button keeps that room, so the page does not jump
+HEAD_PX, ROW_PX = 90, 230
+
+
+def loader_script(ident: str) -> str:
+    """The explorer's inline script: the page's shared BokehJS loader (defined by the first
+    explorer of the page), then this explorer's own part."""
+    subs = {"__CONFIG__": json.dumps(CONFIG_ID), "__NO_BOKEH__": json.dumps(NO_BOKEH),
+            "__MARGIN__": json.dumps(ROOT_MARGIN), "__ID__": json.dumps(ident)}
+    text = _SHARED + _LOADER
+    for key, value in subs.items():
+        text = text.replace(key, value)
+    return text.replace("</", "<\\/")
 
 
 class OfflineExplorer(WebOnly):
@@ -498,16 +610,24 @@ class OfflineExplorer(WebOnly):
         note = self.spec.note and f" ({html.escape(self.spec.note)})"
         payload = self.payload.replace("</", "<\\/")
         plot_id = f"eme121-explorer-plot-{ident}"
+        n_plots = len(self.spec.plots)
+        height = HEAD_PX + ROW_PX * math.ceil(n_plots / (2 if n_plots > 1 else 1))
         return (
             f'<div class="eme121-explorer" data-explorer="{ident}">'
             f'<p class="eme121-explorer-caption"><em>Offline explorer: move a slider to switch '
             f'to another of {int(np.prod(self.grid.shape))} precomputed runs{note}.</em></p>'
-            f'<p class="eme121-explorer-note">Loading the explorer…</p>'
+            f'<p class="eme121-explorer-note" hidden></p>'
+            f'<button type="button" class="eme121-explorer-load" '
+            f'style="{_BUTTON_STYLE};min-height:{height}px">'
+            f'<span class="eme121-explorer-label" style="{_LABEL_STYLE}">&#9654; Load the '
+            f'explorer</span><span class="eme121-explorer-hint" style="{_HINT_STYLE}">plots and '
+            f'sliders (BokehJS, from this site): they load when you scroll here, or now with a '
+            f'click</span></button>'
             f'<div class="eme121-explorer-plot" id="{plot_id}"></div>'
             f'<script type="application/json" class="eme121-explorer-data">'
             f'{payload}</script>'
             f'<script type="application/json" class="eme121-explorer-doc">{doc}</script>'
-            f'<script>{_LOADER.replace("__ID__", json.dumps(self.spec.model_id))}</script>'
+            f'<script>{loader_script(self.spec.model_id)}</script>'
             f'</div>')
 
 #: the sliders' symbols as the chapters write them (Markdown math in the notes and the PDF)

@@ -1,12 +1,17 @@
 """Sphinx extension: the offline explorers' JavaScript (see ``eme121.explore_static``).
 
 BokehJS (the core and the widgets bundles, minified, from the installed bokeh package) is copied
-into the site's ``_static/eme121-bokeh/`` and added only to the pages that hold an explorer (an
-element of class ``eme121-explorer``): nothing is loaded from a CDN, and a page without an
-explorer carries none of it.
+into the site's ``_static/eme121-bokeh/``. Nothing is loaded from a CDN, and no page loads
+BokehJS with itself: it is 1.65 MB, a third of a first visit. A page that holds an explorer (an
+element of class ``eme121-explorer``) gets instead a small JSON script in its head,
+``<script type="application/json" id="eme121-bokehjs">``, with the bundles' urls relative to
+that page (``pathto``, so the site works from any prefix and from file://) and their size; the
+explorer's loader injects them, in order and once per page, when the explorer comes near the
+viewport or its "Load the explorer" button is clicked.
 """
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -14,6 +19,8 @@ from pathlib import Path
 BUNDLES = ("bokeh", "bokeh-widgets")
 FOLDER = "eme121-bokeh"
 MARKER = 'class="eme121-explorer"'
+#: the id of the page's JSON script that tells the explorers' loader where BokehJS is
+CONFIG_ID = "eme121-bokehjs"
 
 
 def bokeh_files() -> list[Path]:
@@ -36,6 +43,16 @@ def static_names() -> list[str]:
     return [f"{FOLDER}/{name}-{bokeh.__version__}.min.js" for name in BUNDLES]
 
 
+def page_config(pathto) -> str:
+    """The JSON the explorers' loader reads on one page: ``scripts``, the bundles' urls relative
+    to the page (``pathto`` is the page context's, called as for any static file), and ``bytes``,
+    their total size (the load button says what it costs)."""
+    scripts = [pathto(f"_static/{name}", 1) for name in static_names()]
+    size = sum(f.stat().st_size for f in bokeh_files())
+    # "</" would end the script early; no url of ours has one, but the JSON is escaped anyway
+    return json.dumps({"scripts": scripts, "bytes": size}).replace("</", "<\\/")
+
+
 def _stage(app):
     """Put the bundles in a folder of the build added to ``html_static_path``: Sphinx copies it
     into ``_static`` (with its checksums) as any static file."""
@@ -54,9 +71,10 @@ def _stage(app):
 
 def _add_to_explorer_pages(app, pagename, templatename, context, doctree):
     if MARKER in (context.get("body") or ""):
-        for name in static_names():
-            # called in html-page-context: this page only; loaded before the body's scripts run
-            app.add_js_file(name, priority=400)
+        # called in html-page-context: this page only. A JSON script is data, never executed:
+        # the head stays light, the explorer's loader reads it when it needs BokehJS
+        app.add_js_file(None, body=page_config(context["pathto"]), type="application/json",
+                        id=CONFIG_ID)
 
 
 def setup(app):
