@@ -9,9 +9,9 @@ PORT   ?= 8000
 # every page; each click loads 43 MB of wasm in a software renderer, 30-140 s): VIEWERS=all for
 # every page
 VIEWERS ?= one
-# the goal is 5 MB per first visit (issue 11); the explorer pages carry BokehJS (1.65 MB) until it
-# loads on demand, so the check holds them to 7 MB for now (PAGE_LIMIT_MB=5 shows the gap)
-PAGE_LIMIT_MB ?= 7
+# the largest first visit of a page, MB (issue 11's goal): BokehJS (1.65 MB) is not part of it,
+# the explorers fetch it on demand and check-site proves no first visit loads it
+PAGE_LIMIT_MB ?= 5
 # TeX set for `make pdf` (Debian packages; measured as the smallest that builds the book)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
                 texlive-xetex fonts-freefont-otf lmodern poppler-utils

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import io
+import re
 import sys
 from pathlib import Path
 
@@ -118,6 +119,9 @@ def test_network_summary_counts_bytes_outside_requests_and_bad_answers():
     assert s.bad_status == [(base + "favicon.ico", 404)]
     assert s.failed == [("https://cdn.jsdelivr.net/npm/x.js", "net::ERR_NAME_NOT_RESOLVED")]
     assert s.largest[0] == (1_200_000, base + "book/lab1.html")
+    assert s.urls == [base + "book/lab1.html", base + "_static/mathjax/tex-chtml.js",
+                      "https://cdn.jsdelivr.net/npm/x.js", base + "favicon.ico",
+                      base + "rerun-viewer/re_viewer_bg.wasm"]
 
 
 def test_a_redirect_is_one_request_counted_once_per_hop():
@@ -127,6 +131,36 @@ def test_a_redirect_is_one_request_counted_once_per_hop():
               finished("1", 10)]
     s = check_site.network_summary(events)
     assert s.requests == 2 and s.bytes == 10 and s.outside == []
+
+
+# --- BokehJS on demand ------------------------------------------------------------------------
+
+B = "http://127.0.0.1:1/_static/eme121-bokeh/"
+
+
+@pytest.mark.parametrize("url, bokeh", [
+    (B + "bokeh-3.9.2.min.js", True), (B + "bokeh-widgets-3.9.2.min.js?v=1a2b", True),
+    ("http://127.0.0.1:1/js/bokeh.min.js", True), ("http://127.0.0.1:1/js/bokeh-gl-3.1.0.js", True),
+    ("http://127.0.0.1:1/_images/bokeh-plot.png", False), ("http://127.0.0.1:1/book/bokeh.html", False),
+    ("http://127.0.0.1:1/_static/mybokeh.min.js", False), ("http://127.0.0.1:1/_static/doctools.js", False),
+])
+def test_bokehjs_is_told_by_its_file_name(url, bokeh):
+    assert bool(check_site.BOKEHJS.search(url)) == bokeh
+
+
+def test_bokehjs_on_the_first_visit_or_fetched_twice_is_a_fault():
+    page, core, widgets = "http://127.0.0.1:1/book/lab.html", B + "bokeh-3.9.2.min.js", B + "bokeh-widgets-3.9.2.min.js"
+    # the explorers fetched it once after the first visit: right
+    assert check_site.bokehjs_faults([page], [core, widgets]) == []
+    # with the page: the lazy load regressed
+    [fault] = check_site.bokehjs_faults([page, core, widgets], [])
+    assert fault == ("BokehJS fetched on the first visit, before any explorer was near: "
+                     "/_static/eme121-bokeh/bokeh-3.9.2.min.js, /_static/eme121-bokeh/bokeh-widgets-3.9.2.min.js "
+                     "(it loads on demand)")
+    # each of two explorers loading its own copy
+    faults = check_site.bokehjs_faults([page], [core, widgets, core, widgets])
+    assert faults == [f"BokehJS /_static/eme121-bokeh/{n} fetched 2 times: a page's explorers share one load"
+                      for n in ("bokeh-3.9.2.min.js", "bokeh-widgets-3.9.2.min.js")]
 
 
 # --- the console ----------------------------------------------------------------------------
@@ -234,3 +268,45 @@ def test_the_browser_checks_on_a_fixture_page(tmp_path, capsys):
     assert any("math not rendered" in f for f in faults) and any("raw TeX" in f for f in faults)
     assert any('console: ' in f and "an error of ours" in f for f in faults)
     assert not any("explorer lab1" in f or "explorer shadow" in f for f in faults)
+
+
+@pytest.mark.skipif(not (Path(check_site.CHROMIUM).exists() and Path(check_site.CHROMEDRIVER).exists()),
+                    reason="needs Debian's chromium and chromedriver (make browser-deps)")
+def test_the_browser_check_loads_real_explorers_on_demand_and_catches_bokehjs_with_the_page(tmp_path, capsys):
+    """Two chapter pages at depth 2 with a real explorer below the fold: one as the site builds
+    it (BokehJS on demand: the check scrolls to it, it draws, its slider moves), one as the site
+    was before (BokehJS in the head): that one's first visit is a fault."""
+    from sphinx.util.osutil import relative_uri
+
+    from eme121 import explore_static as es
+    from eme121 import models
+    from eme121.sphinxext import explorer as ext
+
+    spec = es.Spec("lab1", (es.Slider("f", (0.5, 1.0, 2.0), "Hz", default=1.0),),
+                   ((es.T, es.Series("theta", "θ (deg)", es.DEG)),), 2.0, n_points=41)
+    explorer = es.offline_explorer(models.get("lab1"), spec).html
+    for source, name in zip(ext.bokeh_files(), ext.static_names()):
+        (tmp_path / "_static" / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / "_static" / name).write_bytes(source.read_bytes())
+    spacer = '<div style="height:4000px">the problem statement</div>'
+    config = ext.page_config(lambda other, resource=False: relative_uri("book/04-labs/lazy.html", other))
+    write(tmp_path, "index.html", '<a href="book/04-labs/lazy.html">lazy</a>')
+    (tmp_path / "favicon.ico").write_bytes(b"")  # no 404 for the icon the fixture pages lack
+    write(tmp_path, "book/04-labs/lazy.html", f'<script id="{ext.CONFIG_ID}" type="application/json">'
+                                              f'{config}</script>{spacer}{explorer}')
+    head = "".join(f'<script src="../../_static/{n}"></script>' for n in ext.static_names())
+    write(tmp_path, "book/04-labs/eager.html", f"{head}{spacer}{explorer}")
+    assert check_site.main([str(tmp_path), "--viewers", "none"]) == 1
+    out = capsys.readouterr().out
+    faults = [line for line in out.splitlines() if line.startswith("FAULT ")]
+    assert faults == ["FAULT book/04-labs/eager.html: BokehJS fetched on the first visit, before any "
+                      "explorer was near: " + ", ".join(f"/_static/{n}" for n in ext.static_names())
+                      + " (it loads on demand)"]
+    assert "explorers ok: 2/2" in out and "leaving 127.0.0.1: 0" in out
+    size = sum(f.stat().st_size for f in ext.bokeh_files())
+    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB for its explorers\)", out)
+    first, later = map(float, lazy.groups())
+    assert first < 0.2  # the page itself: its explorer's data, no BokehJS
+    assert size / 1e6 - 0.01 <= later <= size / 1e6 + 0.02  # BokehJS, with its answers' headers
+    eager = re.search(r"check_site: book/04-labs/eager.html: ([\d.]+) MB \(\+([\d.]+) MB", out)
+    assert float(eager.group(1)) > size / 1e6 and float(eager.group(2)) < 0.01

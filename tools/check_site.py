@@ -8,21 +8,26 @@ selenium and chromedriver, and for every page of the site checks:
 - every math node rendered by MathJax (no ``.math`` node without its ``mjx-container``, no
   ``merror``, no raw ``$...$``, ``\\(``, ``\\[`` or ``\\begin{`` left in the text);
 - no request leaving 127.0.0.1 (the DevTools network log), no answer >= 400;
-- the first-visit transfer size (the browser cache emptied and disabled): the heaviest is
-  reported, any above :data:`PAGE_LIMIT` fails;
+- the first-visit transfer size (the browser cache emptied and disabled; the page loaded and
+  left at its top, as a reader arriving sees it): the heaviest is reported, any above
+  :data:`PAGE_LIMIT` fails; and BokehJS (:data:`BOKEHJS`) is not part of any first visit: the
+  explorers fetch it on demand, so a page that loads it with itself is a fault;
 - on a page with a rerun viewer: clicking its button loads the viewer, whose canvas draws
   (a screenshot of the canvas is not uniform);
 - each offline explorer (``.eme121-explorer[data-explorer=<id>]`` and
-  ``window.eme121Explorers[<id>]``, the contract with the explorer module): its
+  ``window.eme121Explorers[<id>]``, the contract with the explorer module): scrolled into view
+  as a reader would (its dropdown opened), it must draw (``ready()``; an explorer without
+  ``ready()`` counts as drawn with the page) within :data:`EXPLORER_TIMEOUT`; then its
   ``signature()`` changes after ``move(<first slider>, 1)``, and after a real key press on the
-  slider element when one can be found;
+  slider element when one can be found; the page's explorers fetch each BokehJS bundle once
+  between them, from 127.0.0.1;
 
 and, without a browser, that every internal link, image, script and download of every HTML file
 resolves as a file (with its #anchor), as it would without JavaScript.
 
 Prints a summary table and exits 1 with one line per fault. The functions that need no browser
-(:func:`check_links`, :func:`network_summary`, :func:`console_faults`, :func:`summary_table`)
-are tested on small fixture pages in ``tests/test_site_check.py``.
+(:func:`check_links`, :func:`network_summary`, :func:`console_faults`, :func:`summary_table`,
+:func:`bokehjs_faults`) are tested on small fixture pages in ``tests/test_site_check.py``.
 """
 from __future__ import annotations
 
@@ -42,7 +47,10 @@ from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
 MB = 1_000_000
-PAGE_LIMIT = 5 * MB                 # first visit of any page, bytes on the wire
+PAGE_LIMIT = 5 * MB                 # first visit of any page, bytes on the wire (issue 11's goal)
+# a BokehJS bundle, as the explorers' sphinx extension names it (bokeh-3.9.2.min.js,
+# bokeh-widgets-3.9.2.min.js) or as bokeh ships it (bokeh.min.js), with any ?query
+BOKEHJS = re.compile(r"/bokeh(-[a-z]+)*(-\d[\w.]*?)?(\.min)?\.js(\?|#|$)")
 LOCAL_HOSTS = ("127.0.0.1",)
 CHROMIUM = "/usr/bin/chromium"
 CHROMEDRIVER = "/usr/bin/chromedriver"
@@ -62,6 +70,7 @@ NOT_DOCUMENTS = ("_static/", "_sources/")
 # over a minute. They bound a hung page, they are not targets.
 PAGE_TIMEOUT = 300.0                # s, load + MathJax of one page
 VIEWER_TIMEOUT = 180.0              # s, wasm compile + first frames (software WebGL)
+EXPLORER_TIMEOUT = 60.0             # s, BokehJS fetched and parsed + the plots drawn
 NETWORK_QUIET = 1.0                 # s without a new request: the page has stopped loading
 
 # Console messages of level SEVERE that are not faults of the site, with why. Each entry:
@@ -232,6 +241,7 @@ class NetStats:
     bad_status: list[tuple[str, int]] = field(default_factory=list)
     failed: list[tuple[str, str]] = field(default_factory=list)
     largest: list[tuple[int, str]] = field(default_factory=list)
+    urls: list[str] = field(default_factory=list)  # every request, in order
 
 
 def _host(url: str) -> str | None:
@@ -261,6 +271,7 @@ def network_summary(events, local_hosts=LOCAL_HOSTS) -> NetStats:
                 continue  # the same request reported again
             urls[rid] = url
             stats.requests += 1
+            stats.urls.append(url)
             if _host(url) not in local_hosts:
                 stats.outside.append(url)
         elif method == "Network.responseReceived":
@@ -280,6 +291,29 @@ def network_summary(events, local_hosts=LOCAL_HOSTS) -> NetStats:
                 stats.failed.append((urls[rid], params.get("errorText", "")))
     stats.largest = sorted(((n, urls[r]) for r, n in sizes.items()), reverse=True)[:3]
     return stats
+
+
+def bokehjs_faults(first_visit, later) -> list[str]:
+    """What is wrong with how a page fetched BokehJS, from the urls it requested on its first
+    visit and after it (scrolled to its explorers): any bundle in the first visit (the explorers
+    load it on demand), any bundle fetched twice after it (a page's explorers share one load)."""
+    faults = []
+    first = [u for u in first_visit if BOKEHJS.search(u)]
+    if first:
+        faults.append(f"BokehJS fetched on the first visit, before any explorer was near: "
+                      f"{', '.join(_path(u) for u in first)} (it loads on demand)")
+    counts: dict[str, int] = {}
+    for u in later:
+        if BOKEHJS.search(u):
+            counts[u] = counts.get(u, 0) + 1
+    for u, n in counts.items():
+        if n > 1:
+            faults.append(f"BokehJS {_path(u)} fetched {n} times: a page's explorers share one load")
+    return faults
+
+
+def _path(url: str) -> str:
+    return urlsplit(url).path
 
 
 def console_faults(entries, tolerated=TOLERATED):
@@ -307,6 +341,7 @@ class PageResult:
     viewers_ok: int = 0
     explorers: int = 0
     explorers_ok: int = 0
+    on_demand: int = 0  # bytes fetched after the first visit for the explorers (BokehJS)
     seconds: float = 0.0
 
 
@@ -482,6 +517,22 @@ api.move(sliders[0], steps);
 return {slider: sliders[0], before};
 """
 
+# Scrolls the explorer into view: a reader coming to it (its IntersectionObserver loads it)
+EXPLORER_SHOW_JS = r"""
+const root = document.querySelector('.eme121-explorer[data-explorer="' + CSS.escape(arguments[0]) + '"]');
+root.scrollIntoView({block: "center"});
+"""
+
+# Whether the explorer is drawn, and what its note says (why not, in words)
+EXPLORER_READY_JS = r"""
+const api = (window.eme121Explorers || {})[arguments[0]];
+if (!api) return {error: "no window.eme121Explorers[" + JSON.stringify(arguments[0]) + "]"};
+const root = document.querySelector('.eme121-explorer[data-explorer="' + CSS.escape(arguments[0]) + '"]');
+const note = root && root.querySelector(".eme121-explorer-note");
+return {ready: typeof api.ready !== "function" || !!api.ready(),
+        note: note && !note.hidden ? note.textContent.trim() : ""};
+"""
+
 EXPLORER_SIGNATURE_JS = r"""
 return String(window.eme121Explorers[arguments[0]].signature());
 """
@@ -594,6 +645,30 @@ def recording_loaded(served, url) -> bool:
     return any(p.split("?")[0] == path and status == 200 for p, status in served)
 
 
+def load_explorer(driver, ident):
+    """Scroll to the explorer (its dropdown opened first) and wait until it is drawn; None, or
+    what went wrong (with the explorer's note, which says why in words)."""
+    from selenium.webdriver.common.by import By
+
+    css = f'.eme121-explorer[data-explorer="{ident}"]'
+    roots = driver.find_elements(By.CSS_SELECTOR, css)
+    if roots:
+        reveal(driver, roots[0])
+    driver.execute_script(EXPLORER_SHOW_JS, ident)
+
+    def settled():
+        r = driver.execute_script(EXPLORER_READY_JS, ident)
+        return r if r.get("error") or r["ready"] else None
+
+    state = wait_for(settled, EXPLORER_TIMEOUT) or driver.execute_script(EXPLORER_READY_JS, ident)
+    if state.get("error"):
+        return f"explorer {ident}: {state['error']}"
+    if not state["ready"]:
+        said = f" (its note: {state['note']!r})" if state["note"] else ""
+        return f"explorer {ident}: not drawn within {EXPLORER_TIMEOUT:.0f} s of scrolling to it{said}"
+    return None
+
+
 def check_explorer(driver, ident):
     """``signature()`` must change after ``move(first slider, 1)`` (or -1 at the end of the
     range), and after a real arrow key on the slider element when there is one."""
@@ -683,15 +758,28 @@ def check_page(driver, logs, base, page, shots=None, viewers=True) -> PageResult
         for url in after.outside[len(net.outside):]:
             f.append(f"{page}: request leaving 127.0.0.1 (viewer loaded): {url[:120]}")
 
-    # the offline explorers
+    # the offline explorers, each scrolled to (BokehJS loads then), every fetch counted again
     idents = driver.execute_script(EXPLORERS_JS) or []
     result.explorers = len(idents)
+    logs.drain()
+    before = network_summary(logs.events)
+    if idents:
+        driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
     for ident in idents:
-        errs = check_explorer(driver, ident)
+        err = load_explorer(driver, ident)
+        errs = [err] if err else check_explorer(driver, ident)
         f.extend(f"{page}: {e}" for e in errs)
         result.explorers_ok += not errs
     if shots and idents:
         driver.save_screenshot(str(shots / f"{_slug(page)}-explorer.png"))
+    if idents:
+        logs.settle(timeout=10)
+    after = network_summary(logs.events)
+    # after the first visit, viewers' clicks included: an explorer near a viewer loads then
+    f.extend(f"{page}: {e}" for e in bokehjs_faults(net.urls, after.urls[len(net.urls):]))
+    for url in after.outside[len(before.outside):]:
+        f.append(f"{page}: request leaving 127.0.0.1 (explorers loaded): {url[:120]}")
+    result.on_demand = after.bytes - before.bytes
 
     logs.drain()
     errors, _ = console_faults(logs.console)
@@ -731,7 +819,8 @@ def main(argv=None) -> int:
             for page in pages:
                 click = args.viewers == "all" or (args.viewers == "one" and not any(r.viewers for r in results))
                 r = check_page(driver, logs, base, page, args.shots, viewers=click)
-                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB, {r.net.requests} requests, "
+                lazy = f" (+{r.on_demand / MB:.2f} MB for its explorers)" if r.explorers else ""
+                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} requests, "
                       f"{len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
                 results.append(r)
         finally:
