@@ -304,7 +304,7 @@ def test_the_browser_check_loads_real_explorers_on_demand_and_catches_bokehjs_wi
                       + " (it loads on demand)"]
     assert "explorers ok: 2/2" in out and "leaving 127.0.0.1: 0" in out
     size = sum(f.stat().st_size for f in ext.bokeh_files())
-    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB for its explorers\)", out)
+    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB at its explorers\)", out)
     first, later = map(float, lazy.groups())
     assert first < 0.2  # the page itself: its explorer's data, no BokehJS
     assert size / 1e6 - 0.01 <= later <= size / 1e6 + 0.02  # BokehJS, with its answers' headers

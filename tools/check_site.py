@@ -341,7 +341,7 @@ class PageResult:
     viewers_ok: int = 0
     explorers: int = 0
     explorers_ok: int = 0
-    on_demand: int = 0  # bytes fetched after the first visit for the explorers (BokehJS)
+    on_demand: int = 0  # bytes fetched while scrolling to the explorers: BokehJS, lazy images
     seconds: float = 0.0
 
 
@@ -819,7 +819,7 @@ def main(argv=None) -> int:
             for page in pages:
                 click = args.viewers == "all" or (args.viewers == "one" and not any(r.viewers for r in results))
                 r = check_page(driver, logs, base, page, args.shots, viewers=click)
-                lazy = f" (+{r.on_demand / MB:.2f} MB for its explorers)" if r.explorers else ""
+                lazy = f" (+{r.on_demand / MB:.2f} MB at its explorers)" if r.explorers else ""
                 print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} requests, "
                       f"{len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
                 results.append(r)

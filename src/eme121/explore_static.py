@@ -14,6 +14,13 @@ or when the reader clicks the "Load the explorer" button that holds the plots' p
 says where BokehJS is (the sphinx extension's JSON script); a page without it (a notebook front
 end) says in words that the explorer needs the site, and a failed load says so too.
 
+The data (the whole grid) and the bokeh document stay inline. Measured on the built site, the
+data are 52-454 kB a page (454 kB: lab 5's two explorers), 1-10 % of a first visit once BokehJS
+is out of it; the heaviest page (4.6 MB) is under the 5 MB goal with them, and a page's
+animation frames weigh more (1.3 MB on lab 4). Loading them on demand would take a second build
+product per explorer, a script rather than JSON (a page opened from file:// may not fetch() a
+file), to save at most a tenth of a page.
+
 The page contract (driven by the site's real-browser check, ``tools/check_site.py``): the
 explorer's root element has class ``eme121-explorer`` and ``data-explorer="<id>"``;
 ``window.eme121Explorers[id]`` exists from the page's load on and has ``sliders()`` (the slider

@@ -2,12 +2,12 @@
 
 BokehJS (the core and the widgets bundles, minified, from the installed bokeh package) is copied
 into the site's ``_static/eme121-bokeh/``. Nothing is loaded from a CDN, and no page loads
-BokehJS with itself: it is 1.65 MB, a third of a first visit. A page that holds an explorer (an
-element of class ``eme121-explorer``) gets instead a small JSON script in its head,
-``<script type="application/json" id="eme121-bokehjs">``, with the bundles' urls relative to
-that page (``pathto``, so the site works from any prefix and from file://) and their size; the
-explorer's loader injects them, in order and once per page, when the explorer comes near the
-viewport or its "Load the explorer" button is clicked.
+BokehJS with itself: it is 1.65 MB, over a quarter of a chapter page's first visit. A page that
+holds an explorer (an element of class ``eme121-explorer``) gets instead a small JSON script in
+its head, ``<script type="application/json" id="eme121-bokehjs">``, with the bundles' urls
+relative to that page (``pathto``, so the site works from any prefix and from file://) and their
+size; the explorer's loader injects them, in order and once per page, when the explorer comes
+near the viewport or its "Load the explorer" button is clicked.
 """
 from __future__ import annotations
 
