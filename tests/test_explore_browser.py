@@ -165,10 +165,16 @@ def test_the_button_loads_the_explorer_where_the_reader_is(site, browser):
     browser.get(base + PAGE + ".html")
     js = api("lab1")
     assert browser.execute_script(f"return {js}.ready()") is False
+    height = "return document.querySelector('.eme121-explorer[data-explorer=\"lab1\"] ' + " \
+             "arguments[0]).getBoundingClientRect().height"
+    room = browser.execute_script(height, ".eme121-explorer-load")
     # a click without scrolling (a reader who jumped to it, a browser without IntersectionObserver)
     browser.execute_script("document.querySelector('.eme121-explorer-load').click()")
     wait_ready(browser, "lab1")
     assert browser.execute_script("return window.scrollY") == 0
+    # the plots take the room the button held (one row of two plots under the sliders): no jump
+    assert room == es.HEAD_PX + es.ROW_PX
+    assert abs(browser.execute_script(height, ".eme121-explorer-plot") - room) <= 2
     assert browser.execute_script(f"return {js}.move('f', 1)") == 2
     assert severe(browser) == []
 

@@ -92,7 +92,7 @@ def test_html_is_offline_and_follows_the_page_contract(explorer):
     # the button holds the plots' place: one row of SMALL's two plots under the sliders
     style, label = re.search(r'<button type="button" class="eme121-explorer-load" '
                              r'style="([^"]*)">(.*?)</button>', page).groups()
-    assert style.endswith(";min-height:320px") and "Load the explorer" in label
+    assert style.endswith(";min-height:304px") and "Load the explorer" in label
     # the bokeh document: one slider per spec slider (named for the page's move()), CustomJS on each
     doc = json.dumps(explorer.item)
     assert "lab1:slider:f" in doc and "lab1:slider:theta0" in doc

@@ -574,9 +574,10 @@ ROOT_MARGIN = "1000px 0px"
 #: what a page without the site's BokehJS says (a notebook front end, an unbuilt page)
 NO_BOKEH = ("This explorer needs the site's BokehJS (build the book); in Jupyter use the live "
             "explorer (make lab)")
-#: the drawn explorer's height, about: the sliders and the status line, then the rows of plots
-#: (bokeh_item: 230 px each, two a row); the button keeps that room, so the page does not jump
-HEAD_PX, ROW_PX = 90, 230
+#: the drawn explorer's height: the sliders and the status line, then the rows of plots
+#: (bokeh_item: 230 px each, two a row); measured in chromium on the site (534 px for two rows).
+#: The button keeps that room, so the page does not jump when the plots replace it
+HEAD_PX, ROW_PX = 74, 230
 
 
 def loader_script(ident: str) -> str:
