@@ -119,6 +119,8 @@ def test_network_summary_counts_bytes_outside_requests_and_bad_answers():
     assert s.bad_status == [(base + "favicon.ico", 404)]
     assert s.failed == [("https://cdn.jsdelivr.net/npm/x.js", "net::ERR_NAME_NOT_RESOLVED")]
     assert s.largest[0] == (1_200_000, base + "book/lab1.html")
+    assert s.loads == [(base + "book/lab1.html", 1_200_000), (base + "_static/mathjax/tex-chtml.js", 800_000),
+                       (base + "favicon.ico", 300)]
     assert s.urls == [base + "book/lab1.html", base + "_static/mathjax/tex-chtml.js",
                       "https://cdn.jsdelivr.net/npm/x.js", base + "favicon.ico",
                       base + "rerun-viewer/re_viewer_bg.wasm"]
@@ -304,9 +306,10 @@ def test_the_browser_check_loads_real_explorers_on_demand_and_catches_bokehjs_wi
                       + " (it loads on demand)"]
     assert "explorers ok: 2/2" in out and "leaving 127.0.0.1: 0" in out
     size = sum(f.stat().st_size for f in ext.bokeh_files())
-    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB at its explorers\)", out)
+    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB of BokehJS on demand\)", out)
     first, later = map(float, lazy.groups())
     assert first < 0.2  # the page itself: its explorer's data, no BokehJS
-    assert size / 1e6 - 0.01 <= later <= size / 1e6 + 0.02  # BokehJS, with its answers' headers
+    assert abs(later - size / 1e6) <= 0.01  # the two bundles (with their answers' headers)
     eager = re.search(r"check_site: book/04-labs/eager.html: ([\d.]+) MB \(\+([\d.]+) MB", out)
-    assert float(eager.group(1)) > size / 1e6 and float(eager.group(2)) < 0.01
+    # all of BokehJS in the first visit, none on demand
+    assert float(eager.group(1)) > size / 1e6 and float(eager.group(2)) == 0.0

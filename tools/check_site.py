@@ -242,6 +242,7 @@ class NetStats:
     failed: list[tuple[str, str]] = field(default_factory=list)
     largest: list[tuple[int, str]] = field(default_factory=list)
     urls: list[str] = field(default_factory=list)  # every request, in order
+    loads: list[tuple[str, int]] = field(default_factory=list)  # (url, bytes), as they finished
 
 
 def _host(url: str) -> str | None:
@@ -285,6 +286,7 @@ def network_summary(events, local_hosts=LOCAL_HOSTS) -> NetStats:
                 n = int(params.get("encodedDataLength", 0))
                 sizes[rid] = sizes.get(rid, 0) + n
                 stats.bytes += n
+                stats.loads.append((urls[rid], n))
         elif method == "Network.loadingFailed":
             rid = params.get("requestId")
             if rid in urls and not params.get("canceled"):
@@ -341,7 +343,7 @@ class PageResult:
     viewers_ok: int = 0
     explorers: int = 0
     explorers_ok: int = 0
-    on_demand: int = 0  # bytes fetched while scrolling to the explorers: BokehJS, lazy images
+    on_demand: int = 0  # BokehJS bytes fetched after the first visit (its explorers loaded it)
     seconds: float = 0.0
 
 
@@ -779,7 +781,7 @@ def check_page(driver, logs, base, page, shots=None, viewers=True) -> PageResult
     f.extend(f"{page}: {e}" for e in bokehjs_faults(net.urls, after.urls[len(net.urls):]))
     for url in after.outside[len(before.outside):]:
         f.append(f"{page}: request leaving 127.0.0.1 (explorers loaded): {url[:120]}")
-    result.on_demand = after.bytes - before.bytes
+    result.on_demand = sum(n for u, n in after.loads[len(net.loads):] if BOKEHJS.search(u))
 
     logs.drain()
     errors, _ = console_faults(logs.console)
@@ -819,7 +821,7 @@ def main(argv=None) -> int:
             for page in pages:
                 click = args.viewers == "all" or (args.viewers == "one" and not any(r.viewers for r in results))
                 r = check_page(driver, logs, base, page, args.shots, viewers=click)
-                lazy = f" (+{r.on_demand / MB:.2f} MB at its explorers)" if r.explorers else ""
+                lazy = f" (+{r.on_demand / MB:.2f} MB of BokehJS on demand)" if r.explorers else ""
                 print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} requests, "
                       f"{len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
                 results.append(r)
