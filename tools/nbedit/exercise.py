@@ -10,24 +10,31 @@ For each notebook it
    ``{exercise}`` directive: the course page's problem statement quoted verbatim (a blockquote,
    cut from the page's own text, so it cannot drift), the section cited by its book label
    (``doc-2-1-1``), and one line saying the figures are missing;
-2. wraps the solution in ``{solution-start}``/``{solution-end}`` gates (``:class: dropdown``),
-   one gate per run of cells between two headings, from the first ``## `` heading to the
-   ``## Explorer`` section (exclusive). One gate cannot span the chapter: sphinx-exercise merges
-   a gate only when its start and end are siblings in the doctree, and every MyST heading opens a
-   new section, so a gate across a heading is never merged and the HTML writer stops on the
-   unmerged ``solution_start_node`` (tried in a test book). Cells that hold a heading stay outside
-   the gates (the headings stay real sections, in the page's contents sidebar); so do other
-   helpers' cells (errata's summary, explorer's cells);
+2. hides the solution: every markdown cell of the solution part (from the first ``## ``
+   heading to the ``## Explorer`` section or the errata summary, exclusive) that holds a heading
+   and text is cut at its headings (:func:`split_headings`), and each run of cells between two
+   headings goes into a ``{solution-start}``/``{solution-end}`` gate (``:class: dropdown``):
+   prose, code and other helpers' cells of the solution (the plots script's) alike, so only the
+   headings stay visible (real sections, in the page's contents sidebar; a ``###`` starts a new
+   gate too). One gate cannot span a heading: sphinx-exercise merges a gate only when its start
+   and end are siblings in the doctree, and every MyST heading opens a new section, so a gate
+   across a heading is never merged and the HTML writer stops on the unmerged
+   ``solution_start_node`` (tried in a test book). The explorer's and the errata summary's cells
+   stay visible. Each dropdown keeps sphinx-exercise's title ("Solution to Exercise 9", a link
+   to the statement): its solution directives take no title of their own (sphinx-exercise 1.2),
+   and the section's heading right above names the part;
 3. tags every code cell whose source contains ``assert`` with ``hide-input`` (the page shows a
    "Show code cell source" toggle above the output), or ``hide-cell`` when its compared output is
    empty or only a confirmation line (a recording summary, ``...: True``).
 
 Idempotent: every cell it adds carries ``metadata.eme121.role = "exercise-..."`` and a
 deterministic id; a run removes those cells first and inserts them again; the hide tags are
-recomputed. It never edits another cell's source.
+recomputed. The only other cells it edits are those it cuts at their headings (their text is
+kept, in pieces).
 """
 from __future__ import annotations
 
+import copy
 import re
 import sys
 from pathlib import Path
@@ -39,6 +46,9 @@ from eme121.errata.document import document_text
 
 ROLE = "exercise"
 HIDE_TAGS = ("hide-input", "hide-cell")
+# the other helpers' cells that follow the solution and stay visible: the explorer, the errata
+# summary
+VISIBLE_ROLES = ("explorer-", "errata-")
 _HEADING = re.compile(r"^#{1,6}\s+\S")
 _FENCE = re.compile(r"^\s*(```|~~~|:::)")
 
@@ -273,15 +283,32 @@ def hide_asserts(cells) -> None:
         cell.metadata["tags"] = tags
 
 
-def gated(cells, ex_label: str):
-    """``cells`` with solution gates around each run of cells between headings, from the first
-    ``## `` heading up to the ``## Explorer`` section."""
+def _is_heading_only(cell) -> bool:
+    return _has_heading(cell) and all(_HEADING.match(line) for line in cell.source.splitlines()
+                                      if line.strip())
+
+
+def solution_part(cells) -> tuple[int, int] | None:
+    """(first, end) cell indices of the solution: from the first ``## `` heading after the title
+    up to the Explorer (its ``## Explorer`` heading or any of the explorer script's cells) or the
+    errata script's summary, whichever comes first; None when the chapter has no ``## ``."""
     first = next((i for i, c in enumerate(cells) if i > 0 and c.cell_type == "markdown"
                   and c.source.startswith("## ")), None)
     if first is None:
+        return None
+    end = next((i for i in range(first, len(cells))
+                if cells[i].cell_type == "markdown" and cells[i].source.startswith("## Explorer")
+                or _role(cells[i]).startswith(VISIBLE_ROLES)), len(cells))
+    return first, end
+
+
+def gated(cells, ex_label: str):
+    """``cells`` with a solution gate around each run of cells between two headings of the
+    solution part (:func:`solution_part`): only the heading cells stay outside."""
+    part = solution_part(cells)
+    if part is None:
         return list(cells)
-    explorer = next((i for i, c in enumerate(cells) if c.cell_type == "markdown"
-                     and c.source.startswith("## Explorer")), len(cells))
+    first, end = part
     out, run, n = list(cells[:first]), [], 0
 
     def close():
@@ -294,28 +321,34 @@ def gated(cells, ex_label: str):
             out.append(_cell("solution-end", ":::{solution-end}\n:::", "end", n))
             run.clear()
 
-    for cell in cells[first:explorer]:
-        foreign = _role(cell) and not _role(cell).startswith(ROLE + "-")
-        if _has_heading(cell) or foreign:
+    for cell in cells[first:end]:
+        if _has_heading(cell):
             close()
             out.append(cell)
         else:
             run.append(cell)
     close()
-    out.extend(cells[explorer:])
+    out.extend(cells[end:])
     return out
 
 
 def split_headings(cells):
-    """OPT-IN (``--split-headings``; it edits the chapters' own text cells, which this script
-    otherwise never does): every markdown cell of the solution part that holds a heading and
-    prose is cut at its headings, so each heading stands alone in its cell and the prose around it
-    can go inside a gate. The text is unchanged (only cut); the first piece keeps the cell's id."""
-    first = next((i for i, c in enumerate(cells) if i > 0 and c.cell_type == "markdown"
-                  and c.source.startswith("## ")), len(cells))
+    """Every markdown cell of the solution part that holds a heading and anything else is cut at
+    its headings, so that each heading stands alone in its cell and the text around it can go
+    inside a gate. The text is unchanged (only cut); the first piece keeps the cell's id.
+
+    Another helper's cell is cut too (final P4's ``plots-why-ramps`` ends its section's prose
+    with the next heading): its pieces keep its metadata but not its role, which is kept as
+    ``split_from``. That script finds its cell by role, or else by its old text, and finds
+    neither in the pieces, so it leaves them alone instead of cutting a piece at a heading it
+    no longer holds."""
+    part = solution_part(cells)
+    if part is None:
+        return list(cells)
+    first, end = part
     out = list(cells[:first])
-    for cell in cells[first:]:
-        if cell.cell_type != "markdown" or _role(cell) or not _has_heading(cell):
+    for cell in cells[first:end]:
+        if not _has_heading(cell) or _is_heading_only(cell):
             out.append(cell)
             continue
         pieces, current, fenced = [], [], False
@@ -329,26 +362,27 @@ def split_headings(cells):
                 current.append(line)
         pieces.append("\n".join(current).strip("\n"))
         pieces = [p for p in pieces if p.strip()]
-        if len(pieces) == 1:
-            out.append(cell)
-            continue
+        metadata = copy.deepcopy(cell.metadata)
+        if _role(cell):
+            metadata["eme121"] = {k: v for k, v in metadata["eme121"].items() if k != "role"}
+            metadata["eme121"]["split_from"] = _role(cell)
         for k, text in enumerate(pieces):
             piece = nbformat.v4.new_markdown_cell(text)
-            piece.metadata = dict(cell.metadata)
+            piece.metadata = copy.deepcopy(metadata)
             piece.id = cell.id if k == 0 else f"{cell.id}-{k}"[:64]
             out.append(piece)
+    out.extend(cells[end:])
     return out
 
 
-def edit(path: Path, split: bool = False) -> bool:
+def edit(path: Path) -> bool:
     nb = nbformat.read(path, as_version=4)
     before = nbformat.writes(nb)
     stem = path.stem
     if stem not in STATEMENTS:
         return False
     cells = [c for c in nb.cells if not _role(c).startswith(ROLE + "-")]
-    if split:
-        cells = split_headings(cells)
+    cells = split_headings(cells)
     cells.insert(1, _cell("statement", exercise_source(stem), "statement", 1))
     hide_asserts(cells)
     nb.cells = gated(cells, exercise_label(stem))
@@ -360,7 +394,7 @@ def edit(path: Path, split: bool = False) -> bool:
 
 
 if __name__ == "__main__":
-    split = "--split-headings" in sys.argv[1:]
+    # --split-headings was the opt-in for the cutting that every run now does: still accepted
     for arg in (a for a in sys.argv[1:] if a != "--split-headings"):
-        changed = edit(Path(arg), split)
+        changed = edit(Path(arg))
         print(("edited  " if changed else "same    ") + arg)

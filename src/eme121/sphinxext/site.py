@@ -29,6 +29,13 @@ this module does about it (the myst-nb keys are in ``_config.yml``, block "site"
   site gets a small SVG one (``static/favicon.svg``).
 - **the general index** is empty (the book defines no index entries): not written
   (``html_use_index = False``, which also drops the links to it).
+
+It also adds one control of its own: on a page with solution dropdowns (sphinx-exercise's gated
+solutions, folded by sphinx-togglebutton), a "Show all solutions" / "Hide all solutions" button
+under the title, for an instructor who reads the whole chapter (:func:`add_solutions_control`;
+``static/eme121-solutions.js`` clicks each dropdown's own toggle, and the CSS beside it; both are
+served from the site and loaded on those pages only). It is hidden until the script runs, so a
+reader without JavaScript sees no dead button.
 """
 from __future__ import annotations
 
@@ -40,6 +47,10 @@ from sphinx.util import logging
 STATIC = Path(__file__).with_name("static")
 TEMPLATES = Path(__file__).with_name("templates")
 FAVICON = STATIC / "favicon.svg"
+SOLUTIONS_JS, SOLUTIONS_CSS = "eme121-solutions.js", "eme121-solutions.css"
+SOLUTIONS_CONTROL = ('<div class="eme-solutions-control" hidden><button type="button" '
+                     'data-show="Show all solutions" data-hide="Hide all solutions" '
+                     'aria-expanded="false">Show all solutions</button></div>')
 THEBE_MARKERS = ("THEBE_JS_URL", "thebe_selector")
 THEBE_FILES = ("sphinx-thebe.js", "sphinx-thebe.css")
 # ipywidgets' saved state (myst-nb embeds it when a notebook holds widget state): read only by the
@@ -145,6 +156,38 @@ def drop_thebe_config(app, doctree, docname):
                 doctree.remove(node)
 
 
+def _is_solution_dropdown(node) -> bool:
+    # sphinx-exercise's merged gate: a solution node with the classes "solution" and "dropdown"
+    classes = node.get("classes", []) if hasattr(node, "get") else []
+    return "solution" in classes and "dropdown" in classes
+
+
+def has_solution_dropdowns(doctree) -> bool:
+    return doctree is not None and next(doctree.findall(_is_solution_dropdown), None) is not None
+
+
+def add_solutions_control(app, doctree, docname):
+    """The "Show all solutions" button, right under the page's title, on a page with solution
+    dropdowns (HTML builders only: the PDF prints every solution open)."""
+    from docutils import nodes
+
+    if app.builder.format != "html" or not has_solution_dropdowns(doctree):
+        return
+    section = next(doctree.findall(nodes.section), None)
+    if section is None:
+        return
+    at = 1 if section.children and isinstance(section[0], nodes.title) else 0
+    section.insert(at, nodes.raw("", SOLUTIONS_CONTROL, format="html"))
+
+
+def solutions_assets(app, pagename, templatename, context, doctree):
+    """The control's script and style, on the pages that have it (added in this event, sphinx
+    adds them to this page only)."""
+    if has_solution_dropdowns(doctree):
+        app.add_js_file(SOLUTIONS_JS)
+        app.add_css_file(SOLUTIONS_CSS)
+
+
 def configure(app, config):
     options = dict(config.html_theme_options or {})
     options.setdefault("navbar_persistent", [])
@@ -155,12 +198,17 @@ def configure(app, config):
     if not config.html_favicon:
         config.html_favicon = str(FAVICON)
     config.html_use_index = False
+    if str(STATIC) not in config.html_static_path:
+        # the solutions control's script and style
+        config.html_static_path = [*config.html_static_path, str(STATIC)]
 
 
 def setup(app):
     app.connect("config-inited", configure)
     # after myst-nb's per-page JavaScript (priority 500), so its additions are cleaned too
     app.connect("html-page-context", page_context, priority=900)
+    app.connect("html-page-context", solutions_assets)
+    app.connect("doctree-resolved", add_solutions_control)
     # after sphinx-thebe's update_thebe_context (500), which adds the config block
     app.connect("doctree-resolved", drop_thebe_config, priority=900)
     app.connect("doctree-resolved", clean_raw_html, priority=900)
