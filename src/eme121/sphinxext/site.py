@@ -198,13 +198,17 @@ def configure(app, config):
     if not config.html_favicon:
         config.html_favicon = str(FAVICON)
     config.html_use_index = False
+
+
+def add_static_path(app, config):
+    """The solutions control's script and style are served from the site's _static."""
     if str(STATIC) not in config.html_static_path:
-        # the solutions control's script and style
         config.html_static_path = [*config.html_static_path, str(STATIC)]
 
 
 def setup(app):
     app.connect("config-inited", configure)
+    app.connect("config-inited", add_static_path)
     # after myst-nb's per-page JavaScript (priority 500), so its additions are cleaned too
     app.connect("html-page-context", page_context, priority=900)
     app.connect("html-page-context", solutions_assets)
