@@ -3,10 +3,13 @@ extension's table sizing, on small samples with known answers."""
 from __future__ import annotations
 
 import importlib.util
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from docutils import nodes
 
 ROOT = Path(__file__).resolve().parents[1]
 spec = importlib.util.spec_from_file_location("check_pdf", ROOT / "tools" / "check_pdf.py")
@@ -186,3 +189,90 @@ def test_pieces_that_would_not_balance_are_not_cut():
     assert not latex._balanced("{}+ r\\")  # would escape the closing brace
     assert latex._balanced("a\\\\")  # a line break is not an escape
     assert not latex._balanced(r"\left( a")
+
+
+def test_an_aligned_formula_is_boxed_and_a_one_line_one_broken():
+    # "aligned" is not amsmath's "align" (which numbers and aligns itself: sphinx sets it)
+    assert not latex._UNBOXABLE.search(r"\begin{aligned} a &= b \end{aligned}")
+    assert latex._UNBOXABLE.search(r"\begin{align*} a &= b \end{align*}")
+    assert latex._UNBOXABLE.search(r"a = b \tag{3}")
+    rhs = " + ".join(f"m_{{{i}}} x^{{{i}}}" for i in range(30))
+    lines = latex.split_display("\\begin{aligned}\ny &= " + rhs + "\n\\end{aligned}").split("\\\\\n")
+    assert len(lines) > 1 and " ".join(lines[0].split()).startswith("&y = m_{0} x^{0}")
+    assert all(line.startswith("&\\qquad + ") for line in lines[1:])
+    # two rows, or one that fits: as it was
+    two = "\\begin{aligned}\ny &= " + rhs + " \\\\\nz &= 1\n\\end{aligned}"
+    assert latex.split_display(two) == two
+    assert latex.split_display(r"\begin{aligned} x &= y \end{aligned}") == r"\begin{aligned} x &= y \end{aligned}"
+
+
+def _doctree_with(container, rows=3):
+    from docutils import frontend, utils
+    from docutils.parsers.rst import Parser
+
+    doc = utils.new_document("t", frontend.get_default_settings(Parser))
+    table = nodes.table()
+    tgroup = nodes.tgroup(cols=2)
+    tgroup += [nodes.colspec(colwidth=1), nodes.colspec(colwidth=1)]
+    body = nodes.tbody()
+    for r in range(rows):
+        row = nodes.row()
+        for c in range(2):
+            row += nodes.entry("", nodes.paragraph(text=f"cell {r} {c} " * (c + 1)))
+        body += row
+    tgroup += body
+    table += tgroup
+    container += table
+    doc += container
+    return doc, table
+
+
+def test_a_table_in_a_solution_is_a_longtable_and_in_a_box_not():
+    """A solution is set as running text (a longtable breaks across its pages); an admonition
+    is a box, in which a longtable cannot stand."""
+    from sphinx_exercise.nodes import solution_node
+
+    for container, longtable in ((solution_node(), True), (nodes.note(), False)):
+        doc, table = _doctree_with(container)
+        latex.FitTables(doc).run()
+        assert ("longtable" in table["classes"]) is longtable
+
+
+def test_a_solution_is_written_as_running_text_under_its_title():
+    from types import SimpleNamespace
+
+    registry = {"sol-1": {"docname": "book/ch"}}
+    writer = SimpleNamespace(body=[], builder=SimpleNamespace(env=SimpleNamespace(
+        sphinx_exercise_registry=registry)))
+    node = nodes.container(label="sol-1")
+    latex.visit_solution(writer, node)
+    latex.depart_solution(writer, node)
+    assert writer.body == ["\n\\phantomsection\\label{book/ch:sol-1}\n\\begin{emeSolution}",
+                           "\\end{emeSolution}\n"]
+    assert "\\newenvironment{emeSolution}[1]" in latex.PREAMBLE
+
+
+@pytest.mark.skipif(not shutil.which("xelatex"), reason="needs xelatex")
+def test_a_solution_longer_than_a_page_breaks_across_pages(tmp_path):
+    """The emeSolution environment of the preamble, set by xelatex: four pages of text and a
+    code-like block flow over the pages, nothing overfull (a framed box could not break)."""
+    paragraph = "The spring pulls the cart toward the mass along the spring's axis. " * 12
+    doc = "\n".join([
+        r"\documentclass{article}\usepackage{amsmath,array}",
+        r"\newcommand\sphinxstylestrong[1]{\textbf{#1}}",
+        latex.PREAMBLE,
+        r"\begin{document}",
+        r"\section{Kinematics}",
+        r"\begin{emeSolution}{Solution to Exercise 1}",
+        "\n\n".join([paragraph] * 30),
+        r"\end{emeSolution}",
+        r"\end{document}"])
+    (tmp_path / "s.tex").write_text(doc, encoding="utf-8")
+    done = subprocess.run(["xelatex", "-interaction=nonstopmode", "-halt-on-error", "s.tex"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    log = (tmp_path / "s.log").read_text(encoding="utf-8", errors="replace")
+    assert done.returncode == 0, log[-2000:]
+    assert check_pdf.page_count(log) >= 4
+    assert not [b for b in check_pdf.parse_boxes(log) if b.kind == "overfull"]
+    text = subprocess.run(["pdftotext", str(tmp_path / "s.pdf"), "-"], capture_output=True, text=True).stdout
+    assert text.count("Solution to Exercise 1") == 1 and text.index("Kinematics") < text.index("Solution")

@@ -14,7 +14,11 @@ squeezes a column of long formulas into a sliver); it sets every formula at its 
 * sets every formula (or piece) through a macro that measures it and shrinks it to the line's
   width only when it is still wider (``\\emeInlineMath``, ``\\emeDisplayMath``, defined in
   :data:`PREAMBLE`): a formula that fits is untouched;
-* lets inline code break after ``* + = ) _`` too (sympy expressions, calls).
+* lets inline code break after ``* + = ) _`` too (sympy expressions, calls);
+* sets sphinx-exercise's solutions as flowing text under their title (``emeSolution``), not in
+  a framed admonition box (:func:`visit_solution`): a frame cannot break inside what it
+  nests (a code listing, another frame), so a long solution ran off the page; the PDF prints
+  every solution in full, where the site folds it in a dropdown.
 
 The HTML build is not touched. ``tools/check_pdf.py`` checks the result.
 """
@@ -26,6 +30,7 @@ import re
 from docutils import nodes
 from sphinx import addnodes
 from sphinx.transforms.post_transforms import SphinxPostTransform
+from sphinx_exercise.nodes import solution_node
 
 # a line of the PDF's body text, in characters of the body font (A4, 10 pt, sphinx's 1 in
 # margins: 452 pt at about 5 pt a character)
@@ -71,6 +76,11 @@ PREAMBLE = r"""
   \ifdim\wd\emeMathBox>\emeMathRoom
     \resizebox{\emeMathRoom}{!}{\usebox\emeMathBox}%
   \else\usebox\emeMathBox\fi}
+% a solution (sphinx-exercise): its title as a run-in heading that stays with what follows,
+% then the solution as the page's own text, which breaks across pages like any other
+\newenvironment{emeSolution}[1]{\par\addvspace{\medskipamount}%
+  \noindent{\sphinxstylestrong{#1}}\par\nobreak\smallskip\@afterheading}%
+  {\par\addvspace{\medskipamount}}
 \makeatother
 \newcolumntype{\emeP}[1]{>{\raggedright\arraybackslash\hspace{0pt}}%
   p{\dimexpr#1\linewidth-2\tabcolsep\relax}}
@@ -89,6 +99,8 @@ PREAMBLE = r"""
 
 # containers in which LaTeX cannot break a longtable across pages (boxes, other tables)
 _NO_LONGTABLE = (nodes.Admonition, nodes.sidebar, nodes.topic, nodes.table, nodes.footnote)
+# ... but for the solutions, which are set as running text (see visit_solution)
+_FLOWING = (solution_node,)
 
 
 def text_width(node: nodes.Node) -> tuple[int, int]:
@@ -184,11 +196,20 @@ def _balanced(piece: str) -> bool:
             and not re.search(r"(?<!\\)(\\\\)*\\$", piece))
 
 
+# \begin{aligned} ... \end{aligned} holding one line with one alignment mark
+_ONE_ALIGNED_ROW = re.compile(r"\\begin\{aligned\}((?:(?!\\\\|\\begin|&).)*&(?:(?!\\\\|\\begin|&).)*)"
+                              r"\\end\{aligned\}", re.S)
+
+
 def split_display(tex: str, symbols: int = DISPLAY_SYMBOLS) -> str:
     """A one-line formula wider than ``symbols`` broken at its top-level operators into lines
     of an aligned block (the first line flush, the others indented), as a person would break
     it; a formula that fits, is already in lines (\\\\, &) or has no place to break is returned
     as it is (it is shrunk to the line, if need be, when set)."""
+    one_row = _ONE_ALIGNED_ROW.fullmatch(tex.strip())
+    if one_row and math_width(tex) > symbols:
+        # an aligned block of one line (the errata's printed equations): that line, to break
+        tex = one_row.group(1).replace("&", "").strip()
     if "\\\\" in tex or "&" in tex or "\\begin" in tex or math_width(tex) <= symbols:
         return tex
     cuts = top_level_breaks(tex, parens=True)
@@ -306,7 +327,7 @@ class FitTables(SphinxPostTransform):
 def _inside(node, kinds) -> bool:
     parent = node.parent
     while parent is not None:
-        if isinstance(parent, kinds):
+        if isinstance(parent, kinds) and not isinstance(parent, _FLOWING):
             return True
         parent = parent.parent
     return False
@@ -314,7 +335,7 @@ def _inside(node, kinds) -> bool:
 
 # a formula that cannot be measured in a box: it labels or tags itself, or is not one formula
 _UNBOXABLE = re.compile(r"\\(tag|label|notag|nonumber|intertext)\b"
-                        r"|\\begin\{(align|equation|gather|multline|eqnarray|flalign|alignat)")
+                        r"|\\begin\{(align|equation|gather|multline|eqnarray|flalign|alignat)\*?\}")
 
 
 def visit_math(self, node: nodes.Element) -> None:
@@ -364,6 +385,18 @@ def visit_math_block(self, node: nodes.Element) -> None:
     raise nodes.SkipNode
 
 
+def visit_solution(self, node: nodes.Element) -> None:
+    """A solution as ``emeSolution``: the label sphinx-exercise's own visitor sets (a link to
+    the solution resolves to it), then its title (the title node's LaTeX is ``{...}``, the
+    environment's argument, as for an admonition's title) and its content as running text."""
+    docname = self.builder.env.sphinx_exercise_registry[node["label"]]["docname"]
+    self.body.append(f"\n\\phantomsection\\label{{{docname}:{node['label']}}}\n\\begin{{emeSolution}}")
+
+
+def depart_solution(self, node: nodes.Element) -> None:
+    self.body.append("\\end{emeSolution}\n")
+
+
 def add_preamble(app, config) -> None:
     elements = dict(config.latex_elements or {})
     if PREAMBLE not in elements.get("preamble", ""):
@@ -372,6 +405,9 @@ def add_preamble(app, config) -> None:
 
 
 def setup(app):
+    # sphinx-exercise first, so that its LaTeX visitor of the solution node is the one replaced
+    app.setup_extension("sphinx_exercise")
+    app.add_node(solution_node, override=True, latex=(visit_solution, depart_solution))
     app.add_post_transform(FitTables)
     app.add_node(nodes.math, override=True, latex=(visit_math, None))
     app.add_node(nodes.math_block, override=True, latex=(visit_math_block, None))
