@@ -293,3 +293,41 @@ def test_a_row_cut_out_of_a_matrix_is_shown_as_math_rows():
     e = next(e for e in errata.entries("lab1") if e.where == "4.1.3, eq. (3), second row")
     assert page._inline(e.printed, e) == ("$x_1 x_4^2 + g \\cos x_3 - \\frac{k}{m}(x_1 - l_0)$, "
                                           "$x_4$")
+
+
+def test_no_agreeing_item_prints_latex_source():
+    """The agreeing list's one-line forms (in every chapter and on the errata page, and so in
+    the PDF) print no LaTeX as text: no inline code holding LaTeX commands, no prose with LaTeX
+    outside its $...$ or with a "$$" (a quoted display formula); MATLAB stays code."""
+    command = re.compile(r"\\[A-Za-z]+")
+    for e in errata.entries():
+        if e.status != "agrees":
+            continue
+        shown = page._inline(e.printed, e)
+        if shown.startswith("`"):
+            assert not command.search(shown), (e.id, shown)
+        elif shown.startswith("“"):
+            assert "$$" not in shown and not command.search(re.sub(r"\$[^$]*\$", "", shown)), (e.id, shown)
+        else:
+            assert shown.startswith("$"), (e.id, shown)
+            body = shown.strip("$\n")
+            assert body.count("{") == body.count("}") and page._nested(body), (e.id, shown)
+    by_id = {e.id: e for e in errata.entries()}
+
+    def inline(entry_id):
+        return page._inline(by_id[entry_id].printed, by_id[entry_id])
+
+    assert inline("lab1-matlab-rhs-x4") == "`-2*x(2)*x(4)/x(1)- data.g/x(1)*sin(x(3))`"
+    assert inline("midterm_p2-key-Qx") == "“$Q_x = 0$”"
+    assert inline("midterm_p1-key-T").startswith("“From (2) $T = \\frac{m_c g \\sin \\theta}{\\sin \\phi}")
+    # a whole matrix keeps the & between its columns; the alignment & outside it goes
+    assert inline("final_p4-icg").startswith("$$\n\\begin{bmatrix} \\frac{1}{12}M(3R^2 + h^2) & 0 & 0 \\\\")
+    assert inline("final_p4-parallel") == ("$[I_0] = [I_{cg}] + M \\begin{bmatrix} L^2 & 0 & 0 \\\\ "
+                                           "0 & 0 & 0 \\\\ 0 & 0 & L^2 \\end{bmatrix}$")
+    # an absolute value first: not a line that starts with "|" (a Markdown table row)
+    assert inline("final_p4-Hmag1").startswith("$$\n{}|\\mathbf{H}_0| = \\sqrt{")
+    # the document's line cut mid-term ("\frac{g"): the rows before it, then an ellipsis
+    assert inline("hw_p1-state311-row3") == (
+        "$$\n\\begin{gathered}\n\\frac{F(t) - kx - mg \\sin \\theta \\cos \\theta + mL (\\theta')^2 "
+        "\\sin \\theta}{(M + m - m \\cos^2 \\theta)} \\\\\n\\ldots\n\\end{gathered}\n$$")
+    assert inline("hw_p3-ss-123") == "$x_4$, $x_5$, $x_6$"

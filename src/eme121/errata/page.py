@@ -335,28 +335,61 @@ def agreeing_markdown(checks: list[Check]) -> str:
 
 def _inline(text: str, entry: Entry) -> str:
     """A short form of a printed item for a one-line list entry: inline math (its alignment
-    marks dropped) where it is one short formula, else the prose or the start of the code."""
+    marks dropped) where it is one short formula, else the prose or the start of the code.
+
+    What the full report keeps as code because it is not self-contained LaTeX (half a matrix,
+    a formula cut mid-term) is tried as math here too, so the list does not print LaTeX source
+    (the PDF would show it as text): a sentence with its own ``$math$`` as prose, a complete
+    matrix as math, rows as formulas."""
     how = notation(text, entry)
-    if how == "code" and entry.kind == "claim" and text.count("$") % 2 == 0 and "$" in text:
-        how = "prose"  # a sentence with its own $math$, kept as code in the full report only
+    if how == "code" and entry.kind != "listing":
+        if text.count("$") % 2 == 0 and "$" in text:
+            how = "prose"  # a sentence with its own $math$, kept as code in the full report only
+        elif re.search(r"\\[A-Za-z]+", text):
+            how = "latex"  # LaTeX (not code: a listing has no \commands)
     if how == "latex":
-        body = math_body(text.replace("&", ""))
+        body = math_body(_drop_alignment(text))
         if body is not None and "\\begin{aligned}" not in body:
             # a long formula stays math, displayed (inline math cannot wrap on the site)
-            return f"${body}$" if len(body) <= 90 else f"$$\n{body}\n$$"
-        # rows cut out of a matrix or a list of lines: each row as its own formula
+            return f"${body}$" if len(body) <= 90 else _display(body)
+        # rows cut out of a matrix or a list of lines: each row as its own formula; a last row
+        # the document's line cuts mid-term is left out, marked by an ellipsis
         rows = [r.strip() for r in text.replace("&", "").split("\\\\") if r.strip()]
         bodies = [math_body(r) for r in rows]
+        cut = len(rows) > 1 and bodies[-1] is None and all(bodies[:-1])
+        if cut:
+            bodies = bodies[:-1] + ["\\ldots"]
         if len(rows) > 1 and all(b and "\\begin{" not in b for b in bodies):
             if all(len(b) <= 90 for b in bodies):
                 return ", ".join(f"${b}$" for b in bodies)
-            return "$$\n\\begin{gathered}\n" + " \\\\\n".join(bodies) + "\n\\end{gathered}\n$$"
+            return _display("\\begin{gathered}\n" + " \\\\\n".join(bodies) + "\n\\end{gathered}")
     flat = " ".join(text.split())
     if how == "prose":
-        # prose keeps its own $math$ (rendered): cut only between formulas, never inside one
+        # prose keeps its own $math$ (rendered): cut only between formulas, never inside one;
+        # display math quoted in a sentence is inline there (a "$$" would print as "$")
+        flat = re.sub(r"\$\$(.+?)\$\$", r"$\1$", flat)
         return f"“{_cut_outside_math(flat, 110)}”"
     flat = flat if len(flat) <= 70 else flat[:70].rsplit(" ", 1)[0] + " …"
     return "`" + flat.replace("`", "'") + "`"
+
+
+def _drop_alignment(text: str) -> str:
+    """``text`` without its alignment marks (``&``), but for those between the columns of a
+    matrix (``pmatrix``, ``bmatrix``..., ``array``, ``cases``)."""
+    out, depth = [], 0
+    pieces = re.split(r"(\\(?:begin|end)\{(?:\w*matrix|array|cases)\})", text)
+    for k, piece in enumerate(pieces):
+        if k % 2:  # a matrix's \begin or \end
+            depth += 1 if piece.startswith("\\begin") else -1
+        elif depth <= 0:
+            piece = piece.replace("&", "")
+        out.append(piece)
+    return "".join(out)
+
+
+def _display(body: str) -> str:
+    # "{}" before a leading "|" (an absolute value): a line starting with "|" reads as a table row
+    return f"$$\n{'{}' if body.startswith('|') else ''}{body}\n$$"
 
 
 def _cut_outside_math(text: str, limit: int) -> str:
