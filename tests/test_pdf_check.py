@@ -191,6 +191,25 @@ def test_pieces_that_would_not_balance_are_not_cut():
     assert not latex._balanced(r"\left( a")
 
 
+def test_known_raw_markup_is_listed_apart_and_a_stale_entry_is_said():
+    tex = "\n".join([
+        r"\chapter{Homework problem 4: a block}",
+        r"\sphinxcode{\sphinxupquote{We find that  \$Q\_\textbackslash{}theta = 0\$}}",
+        r"\sphinxcode{\sphinxupquote{the angle \textbackslash{}theta of the rod}}",
+        r"\chapter{Lab 2}",
+        r"\sphinxcode{\sphinxupquote{We find that  \$Q\_\textbackslash{}theta = 0\$}}",
+    ])
+    known = (("Homework problem 4:", "We find that $Q_\\theta = 0$", "hw_p4.table"),
+             ("Homework problem 5:", "The unknowns are", "hw_p5 cell"))
+    new, seen, gone = check_pdf.known_raw(check_pdf.raw_items(tex), known)
+    # the same text in another chapter is not the known item
+    assert new == ["raw markup printed as text (tex line 3, Homework problem 4: a block): the angle \\theta of the rod",
+                   "raw markup printed as text (tex line 5, Lab 2): We find that $Q_\\theta = 0$"]
+    assert seen == ["raw markup printed as text (tex line 2, Homework problem 4: a block): "
+                    "We find that $Q_\\theta = 0$ [hw_p4.table]"]
+    assert gone == ["Homework problem 5: 'The unknowns are'"]
+
+
 def test_an_aligned_formula_is_boxed_and_a_one_line_one_broken():
     # "aligned" is not amsmath's "align" (which numbers and aligns itself: sphinx sets it)
     assert not latex._UNBOXABLE.search(r"\begin{aligned} a &= b \end{aligned}")

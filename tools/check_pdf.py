@@ -1,6 +1,6 @@
 """Check the built PDF: content present, no LaTeX faults, boxes that fit the page.
 
-Usage: .venv/bin/python tools/check_pdf.py [_build/latex] [--max-overfull PT]
+Usage: .venv/bin/python tools/check_pdf.py [_build/latex] [--strict] [--max-overfull PT]
 
 Reads the LaTeX build folder (``eme121.log``, ``eme121.tex``, ``eme121.pdf``; the PDF's text
 through poppler's ``pdftotext``) and prints one line per fault, then a summary (pages,
@@ -12,8 +12,11 @@ overfull and underfull boxes: count, the widest and where). Exit 1 on any fault:
 * a placeholder printed instead of an output (``<IPython.core.display...>``, ``<Figure size``,
   ``<... object at 0x...>``);
 * raw markup printed as text: LaTeX source or ``$...$`` in inline code or body text (code
-  listings may hold LaTeX; they are not counted);
+  listings may hold LaTeX; they are not counted), but for the few items other modules print
+  (:data:`KNOWN_RAW`: listed as known, with who prints them);
 * an overfull box wider than ``--max-overfull`` (20 pt).
+
+The last two are faults with ``--strict`` (``make pdf`` runs it so), else listed "to fix".
 """
 from __future__ import annotations
 
@@ -169,8 +172,35 @@ RAW_TEX = re.compile(r"\\textbackslash\{\}(?:begin|end|frac|dot|ddot|theta|phi|o
                      r"sin|cos|hat|vec|mathbf|alpha|beta|partial|sum|int|sqrt)\b|\\\$[^$\n]*\\\$")
 
 
-def raw_markup(tex: str) -> list[str]:
-    faults = []
+# Raw markup printed by modules the PDF's helper may not change (issue 11): each is (the start
+# of the chapter's title, a piece of the printed text as the report shows it, who prints it).
+# It is listed as known, never a fault; any other raw markup is. Drop an item when its owner
+# fixes it (the check says when one is no longer seen).
+HW_P4_TABLE = ("eme121.errata.hw_p4.table: a claim and a fragment cut mid-matrix as inline code, "
+               "not as prose and math")
+HW_P5_TABLE = ("the printed-items table cell of book/03-homework/05-cart-rolling-cylinder.ipynb "
+               "(shown()): a claim's $ marks dropped, its LaTeX left as text")
+KNOWN_RAW = (
+    ("Homework problem 4:", "There are 3 unknowns in the system, $x''$", HW_P4_TABLE),
+    ("Homework problem 4:", "no direct external force on $m$", HW_P4_TABLE),
+    ("Homework problem 4:", "We find that $Q_\\theta = 0$", HW_P4_TABLE),
+    ("Homework problem 4:", "&= \\begin\\pmatrix\\ x_3 \\\\ x_4 \\\\", HW_P4_TABLE),
+    ("Homework problem 5:", "The unknowns are \\theta", HW_P5_TABLE),
+)
+
+
+@dataclass(frozen=True)
+class Raw:
+    line: int  # of the .tex
+    chapter: str
+    text: str  # as printed, the LaTeX escapes undone
+
+    def __str__(self) -> str:
+        return f"raw markup printed as text (tex line {self.line}, {self.chapter}): {self.text}"
+
+
+def raw_items(tex: str) -> list[Raw]:
+    items = []
     verbatim = False
     chapter = "front matter"
     for number, line in enumerate(tex.splitlines(), 1):
@@ -181,9 +211,27 @@ def raw_markup(tex: str) -> list[str]:
         elif line.startswith(r"\end{sphinxVerbatim}"):
             verbatim = False
         elif not verbatim and RAW_TEX.search(line):
-            snippet = _untex(line)[:80]
-            faults.append(f"raw markup printed as text (tex line {number}, {chapter}): {snippet}")
-    return faults
+            items.append(Raw(number, chapter, _untex(line)[:80]))
+    return items
+
+
+def raw_markup(tex: str) -> list[str]:
+    return [str(item) for item in raw_items(tex)]
+
+
+def known_raw(items: list[Raw], known=KNOWN_RAW) -> tuple[list[str], list[str], list[str]]:
+    """(the items not known, the known ones with who prints them, the known entries that no
+    item matches any more)."""
+    new, seen, used = [], [], set()
+    for item in items:
+        match = next((k for k in known if item.chapter.startswith(k[0]) and k[1] in item.text), None)
+        if match is None:
+            new.append(str(item))
+        else:
+            used.add(match)
+            seen.append(f"{item} [{match[2]}]")
+    gone = [f"{k[0]} {k[1]!r}" for k in known if k not in used]
+    return new, seen, gone
 
 
 def _chapter_title(line: str) -> str:
@@ -265,7 +313,12 @@ def main(argv=None) -> int:
     report, box_faults = box_summary(parse_boxes(log), tex.splitlines(), args.max_overfull)
     # what is printed badly rather than missing: a fault with --strict, else listed as "to fix"
     # (the closing notes carry the counts until they reach zero)
-    layout = raw_markup(tex) + box_faults
+    raw, known, gone = known_raw(raw_items(tex))
+    layout = raw + box_faults
+    for item in known:
+        print(f"known, printed elsewhere: {item}")
+    for item in gone:
+        print(f"check_pdf: a known item is no longer printed (drop it from KNOWN_RAW): {item}")
     if args.strict:
         faults += layout
     else:
