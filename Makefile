@@ -60,7 +60,7 @@ pdf-deps:
 pdf: $(STAMP) pdf-deps executed
 	rm -rf _build/latex
 	$(BIN)/jupyter-book build . --builder pdflatex --all
-	@# fails on missing content; reports overfull boxes (see tools/check_pdf.py)
+	@# fails on missing content, raw markup and any overfull box over 20 pt (see tools/check_pdf.py)
 	$(BIN)/python tools/check_pdf.py _build/latex --strict
 	test ! -d _build/html || cp _build/latex/eme121.pdf _build/html/eme121.pdf
 

@@ -172,21 +172,12 @@ RAW_TEX = re.compile(r"\\textbackslash\{\}(?:begin|end|frac|dot|ddot|theta|phi|o
                      r"sin|cos|hat|vec|mathbf|alpha|beta|partial|sum|int|sqrt)\b|\\\$[^$\n]*\\\$")
 
 
-# Raw markup printed by modules the PDF's helper may not change (issue 11): each is (the start
-# of the chapter's title, a piece of the printed text as the report shows it, who prints it).
-# It is listed as known, never a fault; any other raw markup is. Drop an item when its owner
-# fixes it (the check says when one is no longer seen).
-HW_P4_TABLE = ("eme121.errata.hw_p4.table: a claim and a fragment cut mid-matrix as inline code, "
-               "not as prose and math")
-HW_P5_TABLE = ("the printed-items table cell of book/03-homework/05-cart-rolling-cylinder.ipynb "
-               "(shown()): a claim's $ marks dropped, its LaTeX left as text")
-KNOWN_RAW = (
-    ("Homework problem 4:", "There are 3 unknowns in the system, $x''$", HW_P4_TABLE),
-    ("Homework problem 4:", "no direct external force on $m$", HW_P4_TABLE),
-    ("Homework problem 4:", "We find that $Q_\\theta = 0$", HW_P4_TABLE),
-    ("Homework problem 4:", "&= \\begin\\pmatrix\\ x_3 \\\\ x_4 \\\\", HW_P4_TABLE),
-    ("Homework problem 5:", "The unknowns are \\theta", HW_P5_TABLE),
-)
+# Raw markup that may be waived while its owner fixes it: each is (the start of the chapter's
+# title, a piece of the printed text as the report shows it, who prints it). A waived item is
+# listed as known, never a fault; any other raw markup is; the check says when a waived item is
+# no longer seen. Empty: hw_p4's table and hw_p5's table cell, the last two, now print their
+# claims as prose with math (issue 11).
+KNOWN_RAW: tuple = ()
 
 
 @dataclass(frozen=True)

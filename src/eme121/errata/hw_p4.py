@@ -733,6 +733,22 @@ def _math(text):
     return f"${body}$"
 
 
+def _cell(text, entry) -> str:
+    """A printed item for a table cell: a self-contained formula as math; otherwise what the
+    errata page's lists show (a sentence with its math as prose, a matrix cut mid-row as its
+    rows and an ellipsis), kept on one line, so the PDF prints no LaTeX source."""
+    from .page import _inline  # here: the page imports every errata module
+
+    if entry.kind == "equation" or entry.notation == "latex":
+        math = _math(text)
+        if not math.startswith("`"):
+            return math
+    shown = _inline(text, entry)
+    if shown.startswith("$$"):  # a display: inline in a table row
+        shown = "$" + " ".join(shown.strip("$").split()) + "$"
+    return shown
+
+
 def table(checks, source) -> str:
     """Markdown: each printed item of one source (``SOURCES``' second field, a prefix of the
     entries' ``where``), its verdict, and the right form where it is an erratum."""
@@ -741,7 +757,7 @@ def table(checks, source) -> str:
         e = c.entry
         if not e.where.startswith(source) and f" and {source}" not in e.where:
             continue
-        shown = _math(e.printed) if e.kind == "equation" or e.notation == "latex" else f"`{e.printed}`"
+        shown = _cell(e.printed, e)
         if e.status == "erratum":
             verdict = "**erratum**" if c.confirmed else "NOT CONFIRMED"
             right = _math(e.correct_text) if e.notation != "code" else e.correct_text
