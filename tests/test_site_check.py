@@ -313,3 +313,18 @@ def test_the_browser_check_loads_real_explorers_on_demand_and_catches_bokehjs_wi
     eager = re.search(r"check_site: book/04-labs/eager.html: ([\d.]+) MB \(\+([\d.]+) MB", out)
     # all of BokehJS in the first visit, none on demand
     assert float(eager.group(1)) > size / 1e6 and float(eager.group(2)) == 0.0
+
+
+def test_one_viewer_click_over_several_browsers():
+    """--viewers one: the turn goes to one page at a time; a page without a viewer gives it back,
+    the first page that had one ends the turns; all/none are fixed."""
+    net = check_site.NetStats()
+    turn = check_site._ViewerTurn("one")
+    assert turn.take() is True
+    assert turn.take() is False  # another browser, while the first page is being checked
+    turn.give_back(True, check_site.PageResult("a.html", net))  # it had no viewer
+    assert turn.take() is True
+    turn.give_back(True, check_site.PageResult("b.html", net, viewers=1))
+    assert turn.take() is False and turn.take() is False
+    assert check_site._ViewerTurn("all").take() is True
+    assert check_site._ViewerTurn("none").take() is False

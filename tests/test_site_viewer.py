@@ -236,3 +236,24 @@ def test_the_theme_macros_override_is_the_themes_file_without_fontawesome_js():
         return re.findall(r"<(?:link|script)\b[^>]*>", t)
     assert tags(ours) == [t for t in tags(theirs) if "fontawesome.js" not in t], \
         "pydata-sphinx-theme changed its webpack-macros.html: update the copy in eme121/sphinxext/templates"
+
+
+def test_the_root_redirect_carries_the_icon_a_title_and_a_link(tmp_path):
+    """The site's address opens a page with the icon (no /favicon.ico 404) that redirects to the
+    root page; another builder or a failed build writes nothing."""
+    from types import SimpleNamespace
+
+    config = SimpleNamespace(master_doc="book/index", project="EME 121 & co",
+                             html_favicon="/x/favicon.svg")
+    app = SimpleNamespace(config=config, outdir=str(tmp_path),
+                          builder=SimpleNamespace(format="html", name="html"))
+    site.write_root_redirect(app, None)
+    text = (tmp_path / "index.html").read_text()
+    assert '<meta http-equiv="Refresh" content="0; url=book/index.html" />' in text
+    assert '<link rel="icon" href="_static/favicon.svg" type="image/svg+xml">' in text
+    assert "<title>EME 121 &amp; co</title>" in text and '<a href="book/index.html">' in text
+    (tmp_path / "index.html").unlink()
+    site.write_root_redirect(app, RuntimeError("build failed"))
+    app.builder = SimpleNamespace(format="latex", name="latex")
+    site.write_root_redirect(app, None)
+    assert not (tmp_path / "index.html").exists()

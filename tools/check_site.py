@@ -37,6 +37,7 @@ import functools
 import http.server
 import io
 import json
+import os
 import re
 import sys
 import threading
@@ -791,6 +792,79 @@ def check_page(driver, logs, base, page, shots=None, viewers=True) -> PageResult
     return result
 
 
+class _ViewerTurn:
+    """--viewers one: the first page found to have a viewer clicks it; a worker asks for the turn
+    before its page and gives it back when the page had none (so one click in all, not one per
+    browser)."""
+
+    def __init__(self, mode):
+        self.mode, self.lock, self.done, self.busy = mode, threading.Lock(), False, False
+
+    def take(self) -> bool:
+        if self.mode != "one":
+            return self.mode == "all"
+        with self.lock:
+            if self.done or self.busy:
+                return False
+            self.busy = True
+            return True
+
+    def give_back(self, clicked: bool, result: PageResult | None) -> None:
+        if self.mode == "one" and clicked:
+            with self.lock:
+                self.busy, self.done = False, self.done or bool(result and result.viewers)
+
+
+def check_pages(base, pages, viewers="one", shots=None, workers=2) -> list[PageResult]:
+    """Every page in its own visit, over ``workers`` browsers (one per core: a page's check is
+    mostly waiting for its scripts and typesetting); the results in the pages' order."""
+    import queue
+
+    todo: queue.Queue = queue.Queue()
+    for index, page in enumerate(pages):
+        todo.put((index, page))
+    results: list[PageResult | None] = [None] * len(pages)
+    turn, errors = _ViewerTurn(viewers), []
+
+    def work():
+        try:
+            driver = browser()
+        except Exception as exc:  # noqa: BLE001 - reported below, with the other workers' pages
+            errors.append(f"the browser did not start: {exc}")
+            return
+        try:
+            logs = Logs(driver)
+            while True:
+                try:
+                    index, page = todo.get_nowait()
+                except queue.Empty:
+                    return
+                click, r = turn.take(), None
+                try:
+                    r = check_page(driver, logs, base, page, shots, viewers=click)
+                except Exception as exc:  # noqa: BLE001 - a page the check itself failed on
+                    errors.append(f"{page}: the check failed: {type(exc).__name__}: {exc}")
+                    continue
+                finally:
+                    turn.give_back(click, r)
+                lazy = f" (+{r.on_demand / MB:.2f} MB of BokehJS on demand)" if r.explorers else ""
+                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} "
+                      f"requests, {len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
+                results[index] = r
+        finally:
+            driver.quit()
+
+    threads = [threading.Thread(target=work, daemon=True) for _ in range(max(1, min(workers, len(pages))))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if errors or any(r is None for r in results):
+        missing = [p for p, r in zip(pages, results) if r is None]
+        raise RuntimeError("; ".join(errors) or f"pages not checked: {', '.join(missing)}")
+    return results
+
+
 def main(argv=None) -> int:
     global PAGE_LIMIT  # --page-limit-mb sets it for the checks below
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -802,6 +876,8 @@ def main(argv=None) -> int:
     p.add_argument("--viewers", choices=("all", "one", "none"), default="all",
                    help="click the viewers of every page (default), of the first page that has one, "
                         "or none")
+    p.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
+                   help="browsers checking pages side by side (default %(default)s, one per core)")
     args = p.parse_args(argv)
     PAGE_LIMIT = args.page_limit_mb * MB
     root = args.site.resolve()
@@ -813,20 +889,8 @@ def main(argv=None) -> int:
 
     link_faults = check_links(root)
     pages = args.pages or site_pages(root)
-    results: list[PageResult] = []
     with serve(root) as base:
-        driver = browser()
-        try:
-            logs = Logs(driver)
-            for page in pages:
-                click = args.viewers == "all" or (args.viewers == "one" and not any(r.viewers for r in results))
-                r = check_page(driver, logs, base, page, args.shots, viewers=click)
-                lazy = f" (+{r.on_demand / MB:.2f} MB of BokehJS on demand)" if r.explorers else ""
-                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} requests, "
-                      f"{len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
-                results.append(r)
-        finally:
-            driver.quit()
+        results = check_pages(base, pages, args.viewers, args.shots, args.workers)
 
     print()
     print(summary_table(results, len(link_faults)))

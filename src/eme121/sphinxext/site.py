@@ -39,6 +39,7 @@ reader without JavaScript sees no dead button.
 """
 from __future__ import annotations
 
+import html
 import re
 from pathlib import Path
 
@@ -206,6 +207,25 @@ def add_static_path(app, config):
         config.html_static_path = [*config.html_static_path, str(STATIC)]
 
 
+def write_root_redirect(app, exception):
+    """The site's root ``index.html``: sphinx-external-toc writes a bare ``<meta>`` redirect to the
+    root page, with no icon, so a browser asks for ``/favicon.ico`` (a 404) when a reader opens
+    the site's address. Written here first (sphinx-external-toc keeps an existing one): the same
+    redirect, the site's icon, a title and a plain link for a reader without redirects."""
+    if exception is not None or app.builder.format != "html" or app.config.master_doc == "index":
+        return
+    root = app.config.master_doc.removesuffix(".md").removesuffix(".ipynb")
+    url = f"{root}/index.html" if app.builder.name == "dirhtml" else f"{root}.html"
+    title = html.escape(app.config.project or "")
+    icon = f"_static/{Path(app.config.html_favicon).name}" if app.config.html_favicon else ""
+    Path(app.outdir, "index.html").write_text(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+        f'<meta http-equiv="Refresh" content="0; url={url}" />\n'
+        + (f'<link rel="icon" href="{icon}" type="image/svg+xml">\n' if icon else "")
+        + f"<title>{title}</title></head>\n"
+        f'<body><p><a href="{url}">{title or url}</a></p></body></html>\n', encoding="utf-8")
+
+
 def setup(app):
     app.connect("config-inited", configure)
     app.connect("config-inited", add_static_path)
@@ -216,4 +236,6 @@ def setup(app):
     # after sphinx-thebe's update_thebe_context (500), which adds the config block
     app.connect("doctree-resolved", drop_thebe_config, priority=900)
     app.connect("doctree-resolved", clean_raw_html, priority=900)
+    # before sphinx-external-toc's own (priority 500), which then keeps this one
+    app.connect("build-finished", write_root_redirect, priority=400)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
