@@ -45,9 +45,9 @@ book: $(STAMP) executed
 executed: $(STAMP)
 	$(BIN)/python tools/execute_book.py
 
-# tests/ and every notebook (nbval), two workers, one notebook per worker
+# tests/ and every notebook (nbval), two workers, one notebook per worker; the 15 slowest are listed
 test: $(STAMP) lint
-	$(BIN)/python -m pytest -n 2 --dist loadfile
+	$(BIN)/python -m pytest -n 2 --dist loadfile --durations=15
 
 # the linter (configuration and its few justified exceptions: pyproject.toml, [tool.ruff])
 lint: $(STAMP)
