@@ -3,6 +3,7 @@ extension's table sizing, on small samples with known answers."""
 from __future__ import annotations
 
 import importlib.util
+import re
 import shutil
 import subprocess
 import sys
@@ -295,3 +296,30 @@ def test_a_solution_longer_than_a_page_breaks_across_pages(tmp_path):
     assert not [b for b in check_pdf.parse_boxes(log) if b.kind == "overfull"]
     text = subprocess.run(["pdftotext", str(tmp_path / "s.pdf"), "-"], capture_output=True, text=True).stdout
     assert text.count("Solution to Exercise 1") == 1 and text.index("Kinematics") < text.index("Solution")
+
+
+@pytest.mark.skipif(not shutil.which("xelatex"), reason="needs xelatex")
+def test_a_long_chapter_title_in_the_footer_is_cut_before_the_page_number(tmp_path):
+    """The preamble's page style, on sphinx's page furniture: an even page's footer holds the
+    page number, a gap, and the chapter title cut with an ellipsis (it ran into the number)."""
+    title = ("Homework problem 4: a block on a vertical guide carrying an inverted pendulum, "
+             "a spring and a damper, with a long name")
+    doc = "\n".join([
+        r"\documentclass[twoside]{report}\usepackage{amsmath,array,fancyhdr}",
+        r"\makeatletter\def\py@HeaderFamily{}\def\py@release{}\def\sphinxheadercomma{}"
+        r"\def\@title{EME 121}\makeatother",
+        r"\newcommand\sphinxstylestrong[1]{\textbf{#1}}",
+        latex.PREAMBLE,
+        r"\begin{document}\pagestyle{normal}",
+        rf"\chapter{{{title}}}",
+        "\n\n".join(["The spring pulls the cart toward the mass. " * 40] * 12),
+        r"\end{document}"])
+    (tmp_path / "f.tex").write_text(doc, encoding="utf-8")
+    done = subprocess.run(["xelatex", "-interaction=nonstopmode", "-halt-on-error", "f.tex"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, (tmp_path / "f.log").read_text(errors="replace")[-2000:]
+    page = subprocess.run(["pdftotext", "-layout", "-f", "2", "-l", "2", str(tmp_path / "f.pdf"), "-"],
+                          capture_output=True, text=True).stdout
+    footer = [line for line in page.splitlines() if line.strip()][-1]
+    assert re.match(r"^\s*2\s{3,}CHAPTER 1\. HOMEWORK|^\s*2\s{3,}Chapter 1\. Homework", footer), footer
+    assert footer.rstrip().endswith("…") and "long name" not in footer

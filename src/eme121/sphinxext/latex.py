@@ -82,6 +82,26 @@ PREAMBLE = r"""
   \noindent{\sphinxstylestrong{#1}}\par\nobreak\smallskip\@afterheading}%
   {\par\addvspace{\medskipamount}}
 \makeatother
+% the footer: the chapter (even pages) or section (odd) title cut with an ellipsis to the room
+% beside the page number, which a long chapter title ran into ("168Chapter 11. Homework ...");
+% sphinx's own page style otherwise (sphinxlatexstylepage.sty)
+\usepackage{truncate}
+\makeatletter
+\ifdefined\fancypagestyle
+\fancypagestyle{normal}{%
+  \fancyhf{}%
+  \fancyfoot[RO]{{\py@HeaderFamily\thepage}}%
+  \fancyfoot[LO]{{\py@HeaderFamily\truncate{.8\textwidth}{\nouppercase{\rightmark}}}}%
+  \fancyhead[RO]{{\py@HeaderFamily \@title\sphinxheadercomma\py@release}}%
+  \if@twoside
+   \fancyfoot[LE]{{\py@HeaderFamily\thepage}}%
+   \fancyfoot[RE]{{\py@HeaderFamily\truncate{.8\textwidth}{\nouppercase{\leftmark}}}}%
+   \fancyhead[LE]{{\py@HeaderFamily \@title\sphinxheadercomma\py@release}}%
+  \fi
+  \renewcommand{\headrulewidth}{0.4pt}%
+  \renewcommand{\footrulewidth}{0.4pt}}
+\fi
+\makeatother
 \newcolumntype{\emeP}[1]{>{\raggedright\arraybackslash\hspace{0pt}}%
   p{\dimexpr#1\linewidth-2\tabcolsep\relax}}
 % inline code (a sympy expression, a call) also breaks after * + = ) and _, not only after
