@@ -53,8 +53,6 @@ def test_plot_pairs_many_panels_with_titles_fits(run):
 
 
 def test_plot_energy_fits(run):
-    if run.energy() is None:
-        pytest.skip("no energy")
     ax = plots.plot_energy(run)
     assert plots.layout_problems(ax.figure) == []
 
