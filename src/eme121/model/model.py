@@ -33,7 +33,9 @@ class Model:
 
     ``geometry(t, y, p)`` draws the mechanism at time ``t`` in state ``y`` for the parameter
     dict ``p`` (primitives of :mod:`eme121.display.geometry`): the time, for a drawing that
-    shows a prescribed input (lab 4's steer angle)."""
+    shows a prescribed input (lab 4's steer angle). A drawing that can be traced (an
+    :class:`eme121.display.sketch.Sketch`: it has ``trace`` and ``build``) is traced once into
+    the numeric form and printed with it, so Python and the site draw the same numbers."""
 
     def __init__(
         self,
@@ -169,6 +171,9 @@ class Model:
         in state ``y``."""
         if self._geometry is None:
             return []
+        if hasattr(self._geometry, "build"):  # a traced sketch: its printed numbers
+            n, p = self._numerics, self.bind(params).p
+            return self._geometry.build(n.drawing, n.geometry(float(t), np.asarray(y, float), p))
         return self._geometry(float(t), np.asarray(y, float), self.validate(params))
 
     # -- parameters ---------------------------------------------------------------------------
@@ -273,9 +278,15 @@ class Model:
             derived = derived_form(self.derivation, list(self.param_info))
             cache.store("numeric", self.id, derived.to_json())
         s, p, out = derived.states, derived.params, derived.outputs
+        geometry, drawing = (), None
+        if hasattr(self._geometry, "trace"):
+            from ..symbolic.mechanics import time_symbol
+
+            geometry, drawing = self._geometry.trace(time_symbol(), s, {str(x): x for x in p})
         return dataclasses.replace(
             derived, checks=checks.checks(self, s, p, out), breakpoints=checks.breakpoints(self, p),
-            units=checks.units(self, s, p, out, derived.energy))
+            units=checks.units(self, s, p, out, derived.energy), geometry=tuple(geometry),
+            drawing=drawing)
 
     @cached_property
     def _numerics(self):

@@ -42,6 +42,8 @@ class Numerics:
     breakpoints: Callable
     energy: Callable | None = None
     units: dict = field(default_factory=dict)
+    geometry: Callable | None = None  # f(t, y, p) -> (size,): the drawing's numbers
+    drawing: dict | None = None  # their layout (eme121.display.sketch)
 
     @classmethod
     def of(cls, module) -> Numerics:
@@ -56,7 +58,8 @@ class Numerics:
                    checks=tuple(CheckInfo(*c) for c in module.CHECKS), rhs=module.rhs,
                    jac=module.jac, margins=module.margins,
                    breakpoints=lambda p: breakpoints(0.0, (), p), energy=energy,
-                   units=dict(module.UNITS))
+                   units=dict(module.UNITS), geometry=getattr(module, "geometry", None),
+                   drawing=module.DRAWING)
 
     def margin(self, i: int) -> Callable:
         """The margin of check ``i`` alone, a float: ``f(t, y, p)``."""

@@ -5,7 +5,9 @@ A :class:`NumericForm` holds the states and parameters (their order is the order
 ``p`` in every generated function), the first-order right-hand side, the energy, the outputs,
 one :class:`Check` per terminal check the integrator watches (each state limit's low and high
 bound, each condition, each input switch, in that order: the one order every engine uses), the
-breakpoint times and the SI units worked out for states, outputs and energy.
+breakpoint times and the SI units worked out for states, outputs and energy; and the drawing
+(``geometry``: every number of the mechanism's drawing as an expression, ``drawing``: the
+layout that says what each is; :mod:`eme121.display.sketch`).
 """
 from __future__ import annotations
 
@@ -65,6 +67,8 @@ class NumericForm:
     checks: tuple = ()
     breakpoints: tuple = ()
     units: dict = field(default_factory=dict)
+    geometry: tuple = ()
+    drawing: dict | None = None
 
     def to_json(self) -> dict:
         def text(e):
@@ -75,7 +79,8 @@ class NumericForm:
                 "energy": None if self.energy is None else text(self.energy),
                 "outputs": {n: text(e) for n, e in self.outputs.items()},
                 "checks": [[c.kind, c.name, text(c.margin), c.direction, c.side] for c in self.checks],
-                "breakpoints": [text(e) for e in self.breakpoints], "units": dict(self.units)}
+                "breakpoints": [text(e) for e in self.breakpoints], "units": dict(self.units),
+                "geometry": [text(e) for e in self.geometry], "drawing": self.drawing}
 
     @classmethod
     def from_json(cls, data: dict) -> NumericForm:
@@ -85,7 +90,8 @@ class NumericForm:
                    None if data["energy"] is None else read(data["energy"]),
                    {n: read(e) for n, e in data["outputs"].items()},
                    tuple(Check(k, n, read(m), float(d), side) for k, n, m, d, side in data.get("checks", ())),
-                   tuple(read(e) for e in data.get("breakpoints", ())), dict(data.get("units", {})))
+                   tuple(read(e) for e in data.get("breakpoints", ())), dict(data.get("units", {})),
+                   tuple(read(e) for e in data.get("geometry", ())), data.get("drawing"))
 
     def digest(self) -> str:
         """A hash of everything the generated code is printed from."""

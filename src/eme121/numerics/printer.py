@@ -8,11 +8,15 @@ So every engine runs the same text: a backend only says how a function is declar
 takes its vectors apart and hands its values back, and which functions it needs.
 
 - ``python``: plain functions returning their values, the scalar ones on the ``math`` module
-  (``rhs``, ``jac``, ``margins``, ``breakpoints``), the ones evaluated on whole runs on numpy
+  (``rhs``, ``jac``, ``margins``, ``breakpoints``, ``geometry``), the ones evaluated on whole runs on numpy
   (``energy``, ``output_<i>``: a state may be an array (n_states, n_times));
 - ``numba``: ``rhs`` and ``margins`` writing into an ``out`` array, compiled by numba
   (``@numba.njit(cache=True)``) together with the DOP853 loop of :mod:`.dop853`, which the
-  module text ends with.
+  module text ends with;
+- ``javascript``: the functions of the site's model modules (:mod:`eme121.web.models` wraps
+  them with the model's tables), each ``function f(t, y, p, out)`` writing ``out[i]`` (sympy's
+  JavaScript printer; a float printed so it reads back as the same double), the outputs in one
+  function (their common subexpressions once), the energy returned.
 
 A module also records what it was printed from, without any expression (``STATES``,
 ``PARAMS``, ``OUTPUTS``, ``CHECKS``, ``N_BREAKPOINTS``, ``HAS_ENERGY``, ``UNITS``), so loading
@@ -43,6 +47,7 @@ class Backend:
     # and on an array of states alike), or one index each (numba: its unpacking of an array
     # checks the length on every call, which made lab 1's compiled sweep 30% slower)
     by_index: bool = False
+    language: str = "python"  # "python" (python and numba) or "javascript"
 
 
 def _printer(vectorized: bool):
@@ -52,6 +57,25 @@ def _printer(vectorized: bool):
 
     cls = NumPyPrinter if vectorized else PythonCodePrinter
     return cls({"fully_qualified_modules": True})
+
+
+def _js_printer():
+    from sympy.printing.jscode import JavascriptCodePrinter
+
+    class Printer(JavascriptCodePrinter):
+        # one line per value (sympy's splits a conditional over lines), NaN where no branch
+        # holds (as numpy's select), and every float as the shortest text of the same double
+        def _print_Piecewise(self, expr):
+            out = "NaN"
+            for value, cond in reversed(expr.args):
+                out = (self._print(value) if cond == True  # noqa: E712 (sympy's true)
+                       else f"(({self._print(cond)}) ? ({self._print(value)}) : ({out}))")
+            return out
+
+        def _print_Float(self, expr):
+            return repr(float(expr))
+
+    return Printer()
 
 
 def _template() -> str:
@@ -71,10 +95,13 @@ def template_digest() -> str:
 
 
 PYTHON = Backend("python", "import math\n\nimport numpy\n", "", False,
-                 ("rhs", "jac", "energy", "outputs", "margins", "breakpoints"))
+                 ("rhs", "jac", "energy", "outputs", "margins", "breakpoints", "geometry"))
 NUMBA = Backend("numba", "import math\n\nimport numba\nimport numpy as np\n",
                 "@numba.njit(cache=True)", True, ("rhs", "margins"), by_index=True)
-BACKENDS = {b.name: b for b in (PYTHON, NUMBA)}
+JAVASCRIPT = Backend("javascript", "", "", True,
+                     ("rhs", "jac", "energy", "outputs", "margins", "breakpoints"), by_index=True,
+                     language="javascript")
+BACKENDS = {b.name: b for b in (PYTHON, NUMBA, JAVASCRIPT)}
 
 
 def unpacking(n_states: int, n_params: int, *, by_index: bool = False) -> list[str]:
@@ -97,8 +124,10 @@ def function(name: str, exprs, backend: Backend, unpack: list[str], *, vectorize
     """``def name(t, y, p[, out])``: unpack, common subexpressions once, then the values: an
     array of them (``rows`` per row when given), the one value when ``single``, or (a backend
     that writes out) ``out[i] = value``."""
-    printer = _printer(vectorized)
     replacements, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols("c_"))
+    if backend.language == "javascript":
+        return _js_function(name, replacements, reduced, unpack, single=single)
+    printer = _printer(vectorized)
     args = "t, y, p, out" if backend.writes_out else "t, y, p"
     lines = [backend.decorator] if backend.decorator else []
     lines.append(f"def {name}({args}):")
@@ -116,6 +145,40 @@ def function(name: str, exprs, backend: Backend, unpack: list[str], *, vectorize
     else:
         lines.append(f"    return numpy.array([{', '.join(values)}], dtype=float)")
     return "\n".join(lines) + "\n"
+
+
+def _js_function(name, replacements, reduced, unpack, *, single=False) -> str:
+    """``function name(t, y, p, out) {...}``: the same names and order as the Python text; a
+    ``single`` value is returned instead of written."""
+    printer = _js_printer()
+    lines = [f"function {name}(t, y, p, out) {{"]
+    lines += [f"  const {line.replace(' = ', ' = ', 1)};" for line in unpack]
+    lines += [f"  const {sym} = {printer.doprint(value)};" for sym, value in replacements]
+    values = [printer.doprint(v) for v in reduced]
+    if single:
+        lines.append(f"  return {values[0]};")
+    else:
+        lines += [f"  out[{i}] = {v};" for i, v in enumerate(values)]
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def js_functions(form: NumericForm) -> str:
+    """The form's functions in JavaScript (see the module docstring): ``rhs``, ``jac`` (row by
+    row), ``energy`` (absent without one), ``outputs`` (all, in the form's order), ``margins``
+    (every check, in the form's order) and ``breakpoints`` (times in the parameters)."""
+    rhs, jac, energy, outputs, margins, breakpoints, geometry = plain(form)
+    n, k = len(form.states), len(form.params)
+    unpack = unpacking(n, k, by_index=True)
+    parts = [function("rhs", rhs, JAVASCRIPT, unpack), function("jac", jac, JAVASCRIPT, unpack),
+             function("outputs", list(outputs.values()), JAVASCRIPT, unpack),
+             function("margins", margins, JAVASCRIPT, unpack),
+             function("breakpoints", breakpoints, JAVASCRIPT, unpacking(0, k, by_index=True))]
+    if energy is not None:
+        parts.append(function("energy", [energy], JAVASCRIPT, unpack, single=True))
+    if geometry:
+        parts.append(function("geometry", geometry, JAVASCRIPT, unpack))
+    return "\n".join(parts)
 
 
 def plain(form: NumericForm):
@@ -140,17 +203,24 @@ def plain(form: NumericForm):
     energy = None if form.energy is None else each([form.energy], "the energy")[0]
     outputs = {n: each([e], f"output {n}")[0] for n, e in form.outputs.items()}
     margins = each([c.margin for c in form.checks], "a check's margin")
+    geometry = each(form.geometry, "the drawing")
     breakpoints = each(form.breakpoints, "a breakpoint")
     for e in breakpoints:
         if e.free_symbols - {swap[s] for s in form.params}:
             raise ValueError(f"a breakpoint is a time in the parameters only, got {e}")
-    return rhs, list(jac), energy, outputs, margins, breakpoints
+    return rhs, list(jac), energy, outputs, margins, breakpoints, geometry
 
 
 def module_text(form: NumericForm, backend: Backend | str, *, title: str = "") -> str:
     """The text of the module of ``form`` for ``backend`` ("python", "numba")."""
     backend = BACKENDS[backend] if isinstance(backend, str) else backend
-    rhs, jac, energy, outputs, margins, breakpoints = plain(form)
+    if backend.language == "javascript":
+        order = (f"// Generated by eme121.numerics.printer (javascript backend)"
+                 f"{' for ' + title if title else ''}; do not edit.\n// Arguments of every function: "
+                 f"t (s); y = ({', '.join(map(str, form.states))});\n// p = "
+                 f"({', '.join(map(str, form.params))}); out, the array written.\n")
+        return order + js_functions(form)
+    rhs, jac, energy, outputs, margins, breakpoints, geometry = plain(form)
     n, k = len(form.states), len(form.params)
     unpack = unpacking(n, k, by_index=backend.by_index)
     doc = (f'"""Generated by eme121.numerics.printer ({backend.name} backend){" for " + title if title else ""};'
@@ -163,7 +233,8 @@ def module_text(form: NumericForm, backend: Backend | str, *, title: str = "") -
              f"CHECKS = {tuple(c.info for c in form.checks)!r}  # (kind, name, side, direction)\n",
              f"N_BREAKPOINTS = {len(breakpoints)}\n",
              f"HAS_ENERGY = {energy is not None}\n",
-             f"UNITS = {dict(form.units)!r}  # inferred from the parameters' units (pint)\n\n"]
+             f"UNITS = {dict(form.units)!r}  # inferred from the parameters' units (pint)\n",
+             f"DRAWING = {form.drawing!r}  # the layout of geometry()'s numbers (display.sketch)\n\n"]
     for what in backend.functions:
         if what == "rhs":
             parts.append(function("rhs", rhs, backend, unpack))
@@ -178,6 +249,8 @@ def module_text(form: NumericForm, backend: Backend | str, *, title: str = "") -
             parts.append(function("margins", margins, backend, unpack))
         elif what == "breakpoints":
             parts.append(function("breakpoints", breakpoints, backend, unpacking(0, k, by_index=backend.by_index)))
+        elif what == "geometry" and geometry:
+            parts.append(function("geometry", geometry, backend, unpack))
     if backend is NUMBA:
         parts.append(_template())
     parts.append("COMPLETE = True  # last: a file cut short lacks it\n")

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Sketch, Spring, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Example, Model, Param, StateLimit
 from ...symbolic.mechanics import (
@@ -87,13 +87,14 @@ def derive() -> Derivation:
 
 
 def draw(t, y, p):
+    """The spring from the pivot to the bob (traced once: see eme121.display.sketch)."""
     r, theta = y[0], y[1]
-    bob = np.array([r * math.sin(theta), -r * math.cos(theta)])
+    bob = (r * sin(theta), -r * cos(theta))
     size = 0.08 * p["l0"]
     return [
-        Polyline("spring", spring((0.0, 0.0), bob, coils=12, width=size), color="#2c3e50"),
-        Circle("pivot", np.zeros(2), 0.25 * size, color="#000000"),
-        Circle("bob", bob, size, color="#c0392b"),
+        Spring("spring", (0.0, 0.0), bob, color="#2c3e50", coils=12, spring_width=size),
+        Disk("pivot", (0.0, 0.0), 0.25 * size, color="#000000"),
+        Disk("bob", bob, size, color="#c0392b"),
     ]
 
 
@@ -126,7 +127,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     display={
         "r": Display("length r", 1.0, "m"),
