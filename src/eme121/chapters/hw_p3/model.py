@@ -37,9 +37,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
@@ -196,26 +194,26 @@ def linear_frequencies(p):
 def draw(t, y, p):
     """The cart as a box on two wheels riding a rail; the pivot at the middle of the box's
     underside, at the origin of y (the outputs x_P, y_P are the mass in these axes). The
-    pendulum hangs past the rail (a schematic: the figure is missing)."""
+    pendulum hangs past the rail (a schematic: the figure is missing). Traced once: see
+    eme121.display.sketch."""
     x, r, theta = y[0], y[1], y[2]
     l0 = p["l0"]
     w, h, a = 0.6 * l0, 0.25 * l0, 0.04 * l0  # box width and height, wheel radius
-    pivot = np.array([x, 0.0])
-    bob = pivot + r * np.array([math.sin(theta), -math.cos(theta)])
-    box = np.array([[x - w / 2, 0.0], [x + w / 2, 0.0], [x + w / 2, h], [x - w / 2, h],
-                    [x - w / 2, 0.0]])
+    pivot = (x, 0.0)
+    bob = (x + r * sin(theta), -r * cos(theta))
+    box = [(x - w / 2, 0.0), (x + w / 2, 0.0), (x + w / 2, h), (x - w / 2, h), (x - w / 2, 0.0)]
     wall, rail = -1.6 * l0, -2 * a
     return [
-        Polyline("rail", np.array([[wall, rail], [2.0 * l0, rail]]), color="#95a5a6", width=1.5),
-        Polyline("wall", np.array([[wall, rail], [wall, h + a]]), color="#95a5a6", width=2.0),
-        Polyline("cart_spring", spring((wall, h / 2), (x - w / 2, h / 2), coils=8,
-                                       width=0.05 * l0), color="#27ae60"),
-        Polyline("cart", box, color="#2c3e50", width=2.0),
-        Circle("wheel_rear", np.array([x - w / 3, -a]), a, color="#2c3e50", filled=False),
-        Circle("wheel_front", np.array([x + w / 3, -a]), a, color="#2c3e50", filled=False),
-        Polyline("spring", spring(pivot, bob, coils=12, width=0.06 * l0), color="#2c3e50"),
-        Circle("pivot", pivot, 0.02 * l0, color="#000000"),
-        Circle("bob", bob, 0.07 * l0, color="#c0392b"),
+        Path("rail", [(wall, rail), (2.0 * l0, rail)], color="#95a5a6", width=1.5),
+        Path("wall", [(wall, rail), (wall, h + a)], color="#95a5a6", width=2.0),
+        Spring("cart_spring", (wall, h / 2), (x - w / 2, h / 2), color="#27ae60", coils=8,
+               spring_width=0.05 * l0),
+        Path("cart", box, color="#2c3e50", width=2.0),
+        Disk("wheel_rear", (x - w / 3, -a), a, color="#2c3e50", filled=False),
+        Disk("wheel_front", (x + w / 3, -a), a, color="#2c3e50", filled=False),
+        Spring("spring", pivot, bob, color="#2c3e50", coils=12, spring_width=0.06 * l0),
+        Disk("pivot", pivot, 0.02 * l0, color="#000000"),
+        Disk("bob", bob, 0.07 * l0, color="#c0392b"),
     ]
 
 
@@ -255,7 +253,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     param_check=_check,

@@ -53,7 +53,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline
+from ...display.sketch import Disk, Path, Sketch, cos, sin
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Example, Model, Param, StateLimit
@@ -210,32 +210,41 @@ def slow_part(t, x, Omega):
 
 # --- drawing ---------------------------------------------------------------------------------
 
+def _nearest_integer(v):
+    """The integer nearest ``v`` (a number or an expression: floor(v + 1/2), as round() but for
+    halves, which it rounds up), for the drawing's tie positions."""
+    if hasattr(v, "free_symbols"):
+        return sp.floor(v + sp.Rational(1, 2))
+    return math.floor(v + 0.5)
+
+
 def draw(t, y, p):
     """The block between the guide's rails, the rod and the mass. The rails are drawn over a
     window around the block (the guide is 4 m long, the rod 0.4 m), with cross ties at fixed
-    heights every L/2, so the block's motion shows against them."""
+    heights every L/2, so the block's motion shows against them. Traced once: see
+    eme121.display.sketch."""
     x, theta = y[0], y[1]
     L = p["L"]
     w, h = 0.35 * L, 0.25 * L  # the block, drawn as a box centred on the pin
-    block = np.array([[-w, x - h], [w, x - h], [w, x + h], [-w, x + h], [-w, x - h]])
+    block = [(-w, x - h), (w, x - h), (w, x + h), (-w, x + h), (-w, x - h)]
     rail = 0.04 * L
     step = 0.5 * L
     lo, hi = x - 2.5 * step, x + 2.5 * step
-    rails = [Polyline(f"guide_{i}", np.array([[xr, lo], [xr, hi]]), color="#95a5a6", width=1.0)
+    rails = [Path(f"guide_{i}", [(xr, lo), (xr, hi)], color="#95a5a6", width=1.0)
              for i, xr in enumerate((-w - rail, w + rail))]
-    base = round(x / step)
-    ties = [Polyline(f"tie_{k + 2}", np.array([[-w - 2 * rail, (base + k) * step],
-                                                [w + 2 * rail, (base + k) * step]]),
-                     color="#d5dbdb", width=1.0) for k in range(-2, 3)]
-    pin = np.array([0.0, x])
-    bob = pin + L * np.array([math.sin(theta), math.cos(theta)])
+    base = _nearest_integer(x / step)
+    ties = [Path(f"tie_{k + 2}", [(-w - 2 * rail, (base + k) * step),
+                                  (w + 2 * rail, (base + k) * step)],
+                 color="#d5dbdb", width=1.0) for k in range(-2, 3)]
+    pin = (0.0, x)
+    bob = (L * sin(theta), x + L * cos(theta))
     return [
         *ties,
         *rails,
-        Polyline("block", block, color="#2c3e50", width=2.0),
-        Polyline("rod", np.array([pin, bob]), color="#34495e", width=2.5),
-        Circle("pin", pin, 0.04 * L, color="#000000"),
-        Circle("bob", bob, 0.1 * L, color="#c0392b"),
+        Path("block", block, color="#2c3e50", width=2.0),
+        Path("rod", [pin, bob], color="#34495e", width=2.5),
+        Disk("pin", pin, 0.04 * L, color="#000000"),
+        Disk("bob", bob, 0.1 * L, color="#c0392b"),
     ]
 
 
@@ -263,7 +272,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     breakpoints=(BURST_PART.breakpoint,),  # the end of the burst: F's slope jumps there

@@ -51,9 +51,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, maximum, sin
 from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
@@ -239,52 +237,54 @@ def slip_threshold(p):
 
 # --- drawing ------------------------------------------------------------------------------------
 
+def _floor(v):
+    """The largest integer <= ``v`` (a number or an expression), for the ground marks."""
+    return sp.floor(v) if hasattr(v, "free_symbols") else math.floor(v)
+
+
 def draw(t, y, p):
     """The mechanism in a view that follows the cart: the cart stays put and the ground marks
-    (every a/4) move back as it moves forward by x."""
+    (every a/4) move back as it moves forward by x. Traced once: see eme121.display.sketch."""
     x, theta = y[0], y[1]
     R, a = p["R"], p["a"]
     h = 0.8 * R             # deck thickness (a drawing choice)
     wheel = 0.5 * R         # the cart's wheels
     x0, x1 = -a, a          # rear end of the deck and its front end, where the post stands
-    deck = np.array([[x0, wheel], [x1, wheel], [x1, wheel + h], [x0, wheel + h], [x0, wheel]])
-    post = np.array([[x1, wheel + h], [x1, wheel + h + 2.2 * R]])
-    c = np.array([R * theta, wheel + h + R])
-    mark = c + 0.9 * R * np.array([math.sin(theta), math.cos(theta)])  # turns clockwise
-    top = np.array([c[0], c[1] + 0.35 * R])
-    spring_end = np.array([x1, top[1]])
+    deck = [(x0, wheel), (x1, wheel), (x1, wheel + h), (x0, wheel + h), (x0, wheel)]
+    post = [(x1, wheel + h), (x1, wheel + h + 2.2 * R)]
+    c = (R * theta, wheel + h + R)
+    mark = (c[0] + 0.9 * R * sin(theta), c[1] + 0.9 * R * cos(theta))  # turns clockwise
+    top = (c[0], c[1] + 0.35 * R)
+    spring_end = (x1, top[1])
     rod_y = c[1] - 0.35 * R
     # the damper: a rod from below the centre into a pot fixed on the post
     pot_len = 0.45 * (a - R)
     pot_w = 0.18 * R
-    pot = np.array([[x1, rod_y + pot_w], [x1 - pot_len, rod_y + pot_w],
-                    [x1 - pot_len, rod_y - pot_w], [x1, rod_y - pot_w]])
-    piston_x = min(c[0] + a - 0.5 * pot_len, x1)  # the rod moves with the centre
+    pot = [(x1, rod_y + pot_w), (x1 - pot_len, rod_y + pot_w),
+           (x1 - pot_len, rod_y - pot_w), (x1, rod_y - pot_w)]
+    piston_x = -maximum(-(c[0] + a - 0.5 * pot_len), -x1)  # the rod moves with the centre
     step = 0.25 * a
-    shift = x % step
+    shift = x - step * _floor(x / step)  # x mod step
     span = 1.6 * a
-    n_ticks = int(2 * span / step) + 1
-    ticks = [Polyline(f"ground_mark_{i}",
-                      np.array([[u, 0.0], [u - 0.3 * step, -0.3 * step]]), color="#7f8c8d")
+    n_ticks = int(2 * 1.6 / 0.25) + 1  # int(2 span / step) + 1, the same for every a
+    ticks = [Path(f"ground_mark_{i}", [(u, 0.0), (u - 0.3 * step, -0.3 * step)], color="#7f8c8d")
              for i, u in enumerate(-span + i * step + (step - shift) for i in range(n_ticks))]
     return [
-        Polyline("ground", np.array([[-span, 0.0], [span, 0.0]]), color="#7f8c8d", width=2.0),
+        Path("ground", [(-span, 0.0), (span, 0.0)], color="#7f8c8d", width=2.0),
         *ticks,
-        Circle("wheel_rear", np.array([x0 + 0.3 * a, 0.5 * wheel]), 0.5 * wheel, color="#2c3e50"),
-        Circle("wheel_front", np.array([x1 - 0.3 * a, 0.5 * wheel]), 0.5 * wheel, color="#2c3e50"),
-        Polyline("cart", deck, color="#2c3e50", width=2.0),
-        Polyline("post", post, color="#2c3e50", width=3.0),
-        Polyline("spring_arm", np.array([c, top]), color="#27ae60", width=1.5),
-        Polyline("spring", spring(top, spring_end, coils=8, width=0.25 * R), color="#27ae60"),
-        Polyline("damper_rod", np.array([[c[0], rod_y], [piston_x, rod_y]]), color="#8e44ad",
-                 width=2.0),
-        Polyline("damper_piston", np.array([[piston_x, rod_y + 0.8 * pot_w],
-                                            [piston_x, rod_y - 0.8 * pot_w]]),
-                 color="#8e44ad", width=3.0),
-        Polyline("damper_pot", pot, color="#8e44ad", width=1.5),
-        Circle("cylinder", c, R, color="#d5dbdb"),
-        Polyline("cylinder_mark", np.array([c, mark]), color="#2980b9", width=2.0),
-        Circle("centre", c, 0.06 * R, color="#000000"),
+        Disk("wheel_rear", (x0 + 0.3 * a, 0.5 * wheel), 0.5 * wheel, color="#2c3e50"),
+        Disk("wheel_front", (x1 - 0.3 * a, 0.5 * wheel), 0.5 * wheel, color="#2c3e50"),
+        Path("cart", deck, color="#2c3e50", width=2.0),
+        Path("post", post, color="#2c3e50", width=3.0),
+        Path("spring_arm", [c, top], color="#27ae60", width=1.5),
+        Spring("spring", top, spring_end, color="#27ae60", coils=8, spring_width=0.25 * R),
+        Path("damper_rod", [(c[0], rod_y), (piston_x, rod_y)], color="#8e44ad", width=2.0),
+        Path("damper_piston", [(piston_x, rod_y + 0.8 * pot_w), (piston_x, rod_y - 0.8 * pot_w)],
+             color="#8e44ad", width=3.0),
+        Path("damper_pot", pot, color="#8e44ad", width=1.5),
+        Disk("cylinder", c, R, color="#d5dbdb"),
+        Path("cylinder_mark", [c, mark], color="#2980b9", width=2.0),
+        Disk("centre", c, 0.06 * R, color="#000000"),
     ]
 
 
@@ -328,7 +328,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     param_check=_check,
     sample_ranges=RANGES,
     power="power",

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, maximum, sin, sqrt
 from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
@@ -209,27 +209,38 @@ def rigid_speed(t, p):
 
 # --- drawing ------------------------------------------------------------------------------------
 
+#: the disk's rim, (cos, sin) of 121 angles around it
+_RIM = list(zip(np.cos(np.linspace(0.0, 2 * math.pi, 121)).tolist(),
+                np.sin(np.linspace(0.0, 2 * math.pi, 121)).tolist()))
+
+
 def draw(t, y, p):
+    """The disk, its slot at distance a from the axis, the spring and the mass (traced once:
+    see eme121.display.sketch)."""
     theta, s = y[0], y[1]
     R, a = p["R_d"], p["a"]
-    bx = np.array([math.cos(theta), math.sin(theta)])
-    by = np.array([-math.sin(theta), math.cos(theta)])
-    half = math.sqrt(max(R ** 2 - a ** 2, 0.0))
-    ring = np.linspace(0.0, 2 * math.pi, 121)
-    rim = np.column_stack([R * np.cos(ring), R * np.sin(ring)])
+    c, sn = cos(theta), sin(theta)
+    bx, by = (c, sn), (-sn, c)
+
+    def at(u, v=None):  # a bx + u by (+ v bx)
+        if v is None:
+            return (a * bx[0] + u * by[0], a * bx[1] + u * by[1])
+        return (a * bx[0] + u * by[0] + v * bx[0], a * bx[1] + u * by[1] + v * bx[1])
+
+    half = sqrt(maximum(R ** 2 - a ** 2, 0.0))
+    rim = [(R * cr, R * sr) for cr, sr in _RIM]
     w = 0.04 * R  # the slot's half width
-    slot = np.array([a * bx + u * by + v * bx for u, v in
-                     ((-half, -w), (half, -w), (half, w), (-half, w), (-half, -w))])
-    mass = a * bx + s * by
-    anchor = a * bx - half * by  # the spring hangs from the slot's lower end
-    mark = np.array([np.zeros(2), 0.9 * R * bx])  # a radius painted on the disk
+    slot = [at(u, v) for u, v in ((-half, -w), (half, -w), (half, w), (-half, w), (-half, -w))]
+    mass = at(s)
+    anchor = at(-half)  # the spring hangs from the slot's lower end
+    mark = [(0.0, 0.0), (0.9 * R * bx[0], 0.9 * R * bx[1])]  # a radius painted on the disk
     return [
-        Polyline("disk", rim, color="#7f8c8d", width=2.0),
-        Polyline("mark", mark, color="#bdc3c7", width=1.0),
-        Polyline("slot", slot, color="#2c3e50", width=1.5),
-        Polyline("spring", spring(anchor, mass, coils=10, width=0.6 * w), color="#27ae60"),
-        Circle("axis", np.zeros(2), 0.03 * R, color="#000000"),
-        Circle("mass", mass, 0.06 * R, color="#c0392b"),
+        Path("disk", rim, color="#7f8c8d", width=2.0),
+        Path("mark", mark, color="#bdc3c7", width=1.0),
+        Path("slot", slot, color="#2c3e50", width=1.5),
+        Spring("spring", anchor, mass, color="#27ae60", coils=10, spring_width=0.6 * w),
+        Disk("axis", (0.0, 0.0), 0.03 * R, color="#000000"),
+        Disk("mass", mass, 0.06 * R, color="#c0392b"),
     ]
 
 
@@ -268,7 +279,7 @@ MODEL = Model(
         Param("y_dot0", 0.0, "m/s", "initial rate y'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     param_check=_check,

@@ -34,7 +34,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin, sqrt
 from ...errors import ParameterError, SimulationError
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, InputSwitch, Model, Param
@@ -234,34 +234,39 @@ def derive() -> Derivation:
     )
 
 
+#: the flywheel's rim, (cos, sin) of 61 angles around it
+_RIM = [(math.cos(u), math.sin(u)) for u in np.linspace(0, 2 * math.pi, 61)]
+
+
 def draw(t, y, p, *, magnify=None):
     """Flywheel, crank, rod, rod end E and piston; the spring E-P drawn with its deflection
-    magnified (``magnify``, default 50: the stiff case's 0.5 mm shows as 25 mm) and named so."""
-    theta, x = float(y[0]), float(y[1])
+    magnified (``magnify``, default 50: the stiff case's 0.5 mm shows as 25 mm) and named so.
+    Traced once: see eme121.display.sketch."""
+    theta, x = y[0], y[1]
     R, L = p["R"], p["L"]
-    f = R * math.sin(theta) + math.sqrt(L**2 - R**2 * math.cos(theta) ** 2)
+    f = R * sin(theta) + sqrt(L**2 - R**2 * cos(theta) ** 2)
     mag = 50.0 if magnify is None else magnify
     gap = 0.35 * R  # drawn length of the undeflected spring
-    pin = np.array([R * math.sin(theta), R * math.cos(theta)])
-    e = np.array([f, 0.0])
+    pin = (R * sin(theta), R * cos(theta))
+    e = (f, 0.0)
     piston_x = f + gap + mag * (x - f)
     h = R / 3
-    box = np.array([[piston_x, -h], [piston_x + 0.5 * R, -h], [piston_x + 0.5 * R, h],
-                    [piston_x, h], [piston_x, -h]])
-    ring = np.array([[R * math.cos(a), R * math.sin(a)] for a in np.linspace(0, 2 * math.pi, 61)])
-    top = np.array([[L - R, 1.05 * h], [L + 2.2 * R, 1.05 * h]])
+    box = [(piston_x, -h), (piston_x + 0.5 * R, -h), (piston_x + 0.5 * R, h), (piston_x, h),
+           (piston_x, -h)]
+    ring = [(R * c, R * s) for c, s in _RIM]
+    top = [(L - R, 1.05 * h), (L + 2.2 * R, 1.05 * h)]
     return [
-        Polyline("flywheel", ring, color="#2c6fbb", width=3.0),
-        Polyline("crank", np.array([[0.0, 0.0], pin]), color="#000000", width=2.0),
-        Polyline("rod", np.array([pin, e]), color="#c0392b", width=2.5),
-        Polyline(f"spring_deflection_x{mag:.0f}",
-                 spring(e, (piston_x, 0.0), coils=6, width=0.3 * h), color="#27ae60"),
-        Polyline("piston", box, color="#8e44ad", width=2.5),
-        Polyline("cylinder_top", top, color="#555555", width=1.0),
-        Polyline("cylinder_bottom", top * np.array([1.0, -1.0]), color="#555555", width=1.0),
-        Circle("pin", pin, 0.06 * R, color="#c0392b"),
-        Circle("centre", np.zeros(2), 0.04 * R, color="#000000"),
-        Circle("rod_end", e, 0.05 * R, color="#000000"),
+        Path("flywheel", ring, color="#2c6fbb", width=3.0),
+        Path("crank", [(0.0, 0.0), pin], color="#000000", width=2.0),
+        Path("rod", [pin, e], color="#c0392b", width=2.5),
+        Spring(f"spring_deflection_x{mag:.0f}", e, (piston_x, 0.0), color="#27ae60", coils=6,
+               spring_width=0.3 * h),
+        Path("piston", box, color="#8e44ad", width=2.5),
+        Path("cylinder_top", top, color="#555555", width=1.0),
+        Path("cylinder_bottom", [(u, -v) for u, v in top], color="#555555", width=1.0),
+        Disk("pin", pin, 0.06 * R, color="#c0392b"),
+        Disk("centre", (0.0, 0.0), 0.04 * R, color="#000000"),
+        Disk("rod_end", e, 0.05 * R, color="#000000"),
     ]
 
 
@@ -309,7 +314,7 @@ MODEL = Model(
         Param("x_dot0", 0.0, "m/s", "initial piston speed"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     param_check=check_params,
     switches=(TORQUE_CUT,),
     sample_ranges=RANGES,

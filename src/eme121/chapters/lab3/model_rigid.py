@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+from ...display.sketch import Sketch, cos, sin, sqrt
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Model, Param
 from ...symbolic.mechanics import agreement, euler, first_order, lagrange, plain_symbols, to_plain
@@ -100,8 +101,10 @@ def derive() -> Derivation:
 
 
 def draw(t, y, p):
-    theta = float(y[0])
-    x = p["R"] * math.sin(theta) + math.sqrt(p["L"] ** 2 - p["R"] ** 2 * math.cos(theta) ** 2)
+    """Lab 3's drawing with the piston where the rigid rod puts it, x = f(theta) (traced once:
+    see eme121.display.sketch)."""
+    theta = y[0]
+    x = p["R"] * sin(theta) + sqrt(p["L"] ** 2 - p["R"] ** 2 * cos(theta) ** 2)
     return _draw_spring(t, [theta, x], p)
 
 
@@ -116,7 +119,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial crank speed"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     param_check=check_params,
     switches=(TORQUE_CUT,),
     sample_ranges=RANGES,

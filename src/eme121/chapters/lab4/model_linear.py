@@ -11,6 +11,7 @@ The same parameters, frames, drawing and validity declaration as the nonlinear m
 """
 from __future__ import annotations
 
+from ...display.sketch import Sketch
 from ...model import Model
 from . import model_nonlinear as nl
 
@@ -26,7 +27,7 @@ MODEL = Model(
     params=nl.params(),
     initial=nl.INITIAL,
     derive=derive,
-    geometry=nl.draw,
+    geometry=Sketch(nl.draw),
     display=nl.DISPLAY,
     param_check=nl.param_check,
     conditions=nl.CONDITIONS,

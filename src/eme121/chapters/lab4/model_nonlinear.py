@@ -45,9 +45,7 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
-import numpy as np
-
-from ...display.geometry import Polyline
+from ...display.sketch import Path, Sketch, hypot, maximum, rotate, sin
 from ...errors import ParameterError
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param
@@ -349,34 +347,31 @@ def param_check(p):
 
 def draw(t, y, p):
     """The car from above at time ``t``: body outline, the two wheels (the front one steered by
-    delta(t)), the velocity vector of G. Positions in m, in the ground frame."""
+    delta(t)), the velocity vector of G. Positions in m, in the ground frame. Traced once: see
+    eme121.display.sketch."""
     v, r, theta, X, Y = y[:5]
     L = p["L"]
     b = L / (1 + p["ab"])
     a = L - b
-    delta = p["delta0"] * math.sin(2 * math.pi * p["f"] * t)
-    c, s = math.cos(theta), math.sin(theta)
-    rot = np.array([[c, -s], [s, c]])
-    G = np.array([X, Y])
+    delta = p["delta0"] * sin(2 * math.pi * p["f"] * t)
+    G = (X, Y)
 
     def place(pts, ang=0.0, at=(0.0, 0.0)):
-        ca, sa = math.cos(ang), math.sin(ang)
-        local = np.asarray(pts, float) @ np.array([[ca, sa], [-sa, ca]]) + np.asarray(at)
-        return local @ rot.T + G
+        return rotate(rotate(pts, ang, at), theta, G)
 
     w = 0.4 * L
     body = [(-1.15 * b, -w / 2), (1.1 * a, -w / 2), (1.3 * a, 0.0), (1.1 * a, w / 2),
             (-1.15 * b, w / 2), (-1.15 * b, -w / 2)]
     tl, tw = 0.35 * L / 2, 0.06 * L
     tire = [(-tl, -tw), (tl, -tw), (tl, tw), (-tl, tw), (-tl, -tw)]
-    speed = math.hypot(p["U"], v)
-    scale = 0.8 * L / max(speed, 1e-12)
-    tip = G + rot @ np.array([p["U"], v]) * scale
+    speed = hypot(p["U"], v)
+    scale = 0.8 * L / maximum(speed, 1e-12)
+    (tip,) = rotate([(p["U"] * scale, v * scale)], theta, G)
     return [
-        Polyline("body", place(body), color="#34495e", width=2.0),
-        Polyline("rear_wheel", place(tire, 0.0, (-b, 0.0)), color="#000000", width=3.0),
-        Polyline("front_wheel", place(tire, delta, (a, 0.0)), color="#000000", width=3.0),
-        Polyline("velocity", np.array([G, tip]), color="#c0392b", width=2.0),
+        Path("body", place(body), color="#34495e", width=2.0),
+        Path("rear_wheel", place(tire, 0.0, (-b, 0.0)), color="#000000", width=3.0),
+        Path("front_wheel", place(tire, delta, (a, 0.0)), color="#000000", width=3.0),
+        Path("velocity", [G, tip], color="#c0392b", width=2.0),
     ]
 
 
@@ -440,7 +435,7 @@ MODEL = Model(
     params=params(),
     initial=INITIAL,
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     display=DISPLAY,
     param_check=param_check,
     conditions=CONDITIONS,

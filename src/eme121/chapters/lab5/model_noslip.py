@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 
+from ...display.sketch import Sketch
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Example, Model, Param, StateLimit
 from ...symbolic.mechanics import (
@@ -111,7 +112,7 @@ MODEL = Model(
         Param("delta0", 0.0, "m", "initial hitch spring deflection", low=-1.0, high=1.0),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     display={

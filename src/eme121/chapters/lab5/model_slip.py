@@ -42,7 +42,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, rotate, sin
 from ...errors import ParameterError
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
@@ -209,34 +209,36 @@ def routh_hurwitz(poly):
     raise ValueError("only cubic and quartic polynomials")
 
 
+#: the car, behind its hitch at the origin (m)
+_CAR = [(0.3, -0.9), (4.5, -0.9), (4.5, 0.9), (0.3, 0.9), (0.3, -0.9)]
+
+
 def draw_trailer(theta, delta, p, extra=()):
     """Car hitch at the origin, seen from above in the frame moving with the car (x along the
-    road, y across it); the trailer follows behind."""
+    road, y across it); the trailer follows behind. Numbers or expressions (traced once: see
+    eme121.display.sketch); ``extra``, more primitives drawn last."""
     L, ab = p["L"], p["ab"]
     b = L / (1 + ab)
     a = L - b
-    c, s_ = math.cos(theta), math.sin(theta)
-    rot = np.array([[c, -s_], [s_, c]])
-    hitch = np.array([0.0, -delta])
-    g = hitch - a * np.array([c, s_])
+    c, s_ = cos(theta), sin(theta)
+    hitch = (0.0, -delta)
+    g = (hitch[0] - a * c, hitch[1] - a * s_)
 
     def world(points):
-        return np.asarray(points, float) @ rot.T + g
+        return rotate(points, theta, g)
 
     w = WIDTH / 2
     box = [(-b - 0.4, -w), (a - 0.3, -w), (a - 0.3, w), (-b - 0.4, w), (-b - 0.4, -w)]
-    car = np.array([(0.3, -0.9), (4.5, -0.9), (4.5, 0.9), (0.3, 0.9), (0.3, -0.9)])
     return [
-        Polyline("car", car, color="#7f8c8d", width=2.0),
-        Polyline("trailer", world(box), color="#2c3e50", width=2.0),
-        Polyline("drawbar", np.array([world([(a - 0.3, 0.0)])[0], hitch]), color="#2c3e50",
-                 width=2.0),
-        Polyline("axle", world([(-b, -w - 0.1), (-b, w + 0.1)]), color="#c0392b", width=3.0),
+        Path("car", _CAR, color="#7f8c8d", width=2.0),
+        Path("trailer", world(box), color="#2c3e50", width=2.0),
+        Path("drawbar", [world([(a - 0.3, 0.0)])[0], hitch], color="#2c3e50", width=2.0),
+        Path("axle", world([(-b, -w - 0.1), (-b, w + 0.1)]), color="#c0392b", width=3.0),
         # the spring acts across the road between H and P; drawn from a bracket 0.8 m aside
-        Polyline("hitch_spring", spring((0.0, 0.8), hitch, coils=6, width=0.15),
-                 color="#27ae60", width=1.5),
-        Circle("G", g, 0.08, color="#000000"),
-        Circle("hitch", hitch, 0.06, color="#27ae60"),
+        Spring("hitch_spring", (0.0, 0.8), hitch, color="#27ae60", width=1.5, coils=6,
+               spring_width=0.15),
+        Disk("G", g, 0.08, color="#000000"),
+        Disk("hitch", hitch, 0.06, color="#27ae60"),
         *extra,
     ]
 
@@ -286,7 +288,7 @@ MODEL = Model(
         Param("delta0", 0.0, "m", "initial hitch spring deflection", low=-1.0, high=1.0),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     param_check=check_params,
     sample_ranges=RANGES,
     power="power",
