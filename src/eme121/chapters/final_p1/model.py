@@ -28,9 +28,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Model, Param
 from ...symbolic.inputs import BURST
@@ -141,24 +139,26 @@ def derive() -> Derivation:
 
 
 def draw(t, y, p):
+    """The structure on its guides, the rod from the hinge, the chord spring to its anchor on
+    the structure (traced once: see eme121.display.sketch)."""
     x, theta = y[0], y[1]
     L = p["L"]
-    hinge = np.array([0.0, x])
-    tip = hinge + L * np.array([math.cos(theta), math.sin(theta)])
-    anchor = hinge + np.array([L, 0.0])
+    hinge = (0.0, x)
+    tip = (L * cos(theta), x + L * sin(theta))
+    anchor = (L, x)
     w0, w1, h = -0.35 * L, 1.15 * L, 0.45 * L  # the structure block, its top through H and S
-    block = np.array([[w0, x], [w1, x], [w1, x - h], [w0, x - h], [w0, x]])
+    block = [(w0, x), (w1, x), (w1, x - h), (w0, x - h), (w0, x)]
     rail = 0.05 * L
-    rails = [Polyline(f"guide_{i}", np.array([[xr, -2.5 * L], [xr, 2.5 * L]]), color="#95a5a6",
-                      width=1.0) for i, xr in enumerate((w0 - rail, w1 + rail))]
+    rails = [Path(f"guide_{i}", [(xr, -2.5 * L), (xr, 2.5 * L)], color="#95a5a6", width=1.0)
+             for i, xr in enumerate((w0 - rail, w1 + rail))]
     return [
         *rails,
-        Polyline("structure", block, color="#2c3e50", width=2.0),
-        Polyline("spring", spring(anchor, tip, coils=8, width=0.06 * L), color="#27ae60"),
-        Polyline("rod", np.array([hinge, tip]), color="#34495e", width=2.5),
-        Circle("hinge", hinge, 0.03 * L, color="#000000"),
-        Circle("anchor", anchor, 0.03 * L, color="#27ae60"),
-        Circle("tip", tip, 0.09 * L, color="#c0392b"),
+        Path("structure", block, color="#2c3e50", width=2.0),
+        Spring("spring", anchor, tip, color="#27ae60", coils=8, spring_width=0.06 * L),
+        Path("rod", [hinge, tip], color="#34495e", width=2.5),
+        Disk("hinge", hinge, 0.03 * L, color="#000000"),
+        Disk("anchor", anchor, 0.03 * L, color="#27ae60"),
+        Disk("tip", tip, 0.09 * L, color="#c0392b"),
     ]
 
 
@@ -201,7 +201,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     breakpoints=(FORCING.breakpoint,),  # the end of the burst: F jumps to zero there

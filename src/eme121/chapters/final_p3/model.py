@@ -20,9 +20,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline
+from ...display.sketch import Disk, Path, Sketch, rotate
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Model, Param
 from ...symbolic.mechanics import (
@@ -102,23 +100,23 @@ def derive() -> Derivation:
 
 
 def draw(t, y, p):
+    """The basket, the fixed-wheel axle, the handle and G, turned by psi about G (traced once:
+    see eme121.display.sketch)."""
     x, yy, psi = y[0], y[1], y[2]
-    c, s = math.cos(psi), math.sin(psi)
-    rot = np.array([[c, -s], [s, c]])
 
     def world(points):
-        return np.asarray(points, float) @ rot.T + [x, yy]
+        return rotate(points, psi, (x, yy))
 
     # G at the origin of the body; +B.x is the direction of travel (the cart's rear)
     half_l, half_w = LENGTH / 2, WIDTH / 2
     body = [(-half_l, -half_w), (half_l, -half_w), (half_l, half_w), (-half_l, half_w), (-half_l, -half_w)]
     b = p["b"]
     return [
-        Polyline("basket", world(body), color="#2c3e50", width=2.0),
-        Polyline("fixed_axle", world([(b, -half_w - 0.05), (b, half_w + 0.05)]), color="#c0392b", width=3.0),
-        Polyline("handle", world([(-half_l - 0.1, -half_w * 0.8), (-half_l - 0.1, half_w * 0.8)]),
-                 color="#7f8c8d", width=2.0),
-        Circle("G", world([(0.0, 0.0)])[0], 0.03, color="#000000"),
+        Path("basket", world(body), color="#2c3e50", width=2.0),
+        Path("fixed_axle", world([(b, -half_w - 0.05), (b, half_w + 0.05)]), color="#c0392b", width=3.0),
+        Path("handle", world([(-half_l - 0.1, -half_w * 0.8), (-half_l - 0.1, half_w * 0.8)]),
+             color="#7f8c8d", width=2.0),
+        Disk("G", world([(0.0, 0.0)])[0], 0.03, color="#000000"),
     ]
 
 
@@ -148,7 +146,7 @@ MODEL = Model(
         Param("r0", 0.05, "rad/s", "initial yaw rate (the disturbance)", low=-10.0, high=10.0),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="pusher_power",  # the pusher holds U: its power is dE/dt (the side force does no work)
     display={

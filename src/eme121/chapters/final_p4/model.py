@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Polyline3D
+from ...display.sketch import Path, Sketch, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Model, Param
 from ...symbolic.mechanics import (
@@ -208,41 +208,52 @@ def derive() -> Derivation:
 
 
 def _circle(center, u, v, radius, n=48):
+    """The n + 1 points (closed) of the circle of ``radius`` about ``center`` in the plane of the
+    unit vectors ``u``, ``v`` (numbers or expressions)."""
     a = np.linspace(0.0, 2 * math.pi, n + 1)
-    return center + radius * (np.outer(np.cos(a), u) + np.outer(np.sin(a), v))
+    return [tuple(center[i] + radius * (ca * u[i] + sa * v[i]) for i in range(3))
+            for ca, sa in zip(np.cos(a).tolist(), np.sin(a).tolist())]
+
+
+def _add(*terms):
+    """The sum of (coefficient, 3-vector) terms, a tuple."""
+    return tuple(sum(k * w[i] for k, w in terms) for i in range(3))
+
+
+# the spokes' angles in the disk (constants)
+_SPOKES = [(math.cos(k * math.pi / 2), math.sin(k * math.pi / 2)) for k in range(4)]
 
 
 def draw(t, y, p):
     """The post, the ground circle, the axle from O, and the disk (both rims and four spokes).
-    Coordinates: N with z up, O at the origin (the height of the disk's centre)."""
-    psi, phi = float(y[0]), float(y[1])
+    Coordinates: N with z up, O at the origin (the height of the disk's centre); traced once,
+    in space (see eme121.display.sketch), seen in the animation's oblique view."""
+    psi, phi = y[0], y[1]
     R, L, h = p["R"], p["L"], p["h"]
-    ey = np.array([math.cos(psi), math.sin(psi), 0.0])  # A.y: along the axle
-    ex = np.cross(ey, [0.0, 0.0, 1.0])  # A.x = A.y x A.z
-    ez = np.array([0.0, 0.0, 1.0])
-    c = L * ey
+    ey = (cos(psi), sin(psi), 0.0)  # A.y: along the axle
+    ex = (ey[1], -ey[0], 0.0)  # A.x = A.y x A.z
+    ez = (0.0, 0.0, 1.0)
+    c = _add((L, ey))
     shapes = [
-        Polyline3D("ground", _circle(np.array([0, 0, -R]), [1, 0, 0], [0, 1, 0], L, 96),
-                   color="#7f8c8d", width=1.0),
-        Polyline3D("post", np.array([[0, 0, -R], [0, 0, 0.6 * R + 0.2 * L]]), color="#000000",
-                   width=3.0),
-        Polyline3D("axle", np.array([[0, 0, 0], c + 0.5 * h * ey]), color="#2c3e50", width=2.0),
+        Path("ground", _circle((0.0, 0.0, -R), (1, 0, 0), (0, 1, 0), L, 96), color="#7f8c8d",
+             width=1.0),
+        Path("post", [(0.0, 0.0, -R), (0.0, 0.0, 0.6 * R + 0.2 * L)], color="#000000",
+             width=3.0),
+        Path("axle", [(0.0, 0.0, 0.0), _add((1, c), (0.5 * h, ey))], color="#2c3e50", width=2.0),
     ]
     # the disk's own axes in its plane: turned by phi about -A.y (D relative to A)
     # D.x = cos(phi) A.x + sin(phi) A.z, D.z = -sin(phi) A.x + cos(phi) A.z (D turned by -phi
     # about A.y); the spokes are fixed in D
-    u = math.cos(phi) * ex + math.sin(phi) * ez
-    v = -math.sin(phi) * ex + math.cos(phi) * ez
+    u = _add((cos(phi), ex), (sin(phi), ez))
+    v = _add((-sin(phi), ex), (cos(phi), ez))
     for side, sgn in (("inner", -1), ("outer", 1)):
-        shapes.append(Polyline3D(f"rim_{side}", _circle(c + sgn * 0.5 * h * ey, u, v, R),
-                                 color="#c0392b", width=2.0))
-    spokes = []
-    for k in range(4):
-        a = k * math.pi / 2
-        tip = c + 0.5 * h * ey + R * (math.cos(a) * u + math.sin(a) * v)
-        spokes.append(np.array([c + 0.5 * h * ey, tip]))
-    for k, s in enumerate(spokes):
-        shapes.append(Polyline3D(f"spoke{k}", s, color="#2980b9" if k else "#f39c12", width=2.0))
+        shapes.append(Path(f"rim_{side}", _circle(_add((1, c), (sgn * 0.5 * h, ey)), u, v, R),
+                           color="#c0392b", width=2.0))
+    hub = _add((1, c), (0.5 * h, ey))
+    for k, (ca, sa) in enumerate(_SPOKES):
+        tip = _add((1, hub), (R * ca, u), (R * sa, v))
+        shapes.append(Path(f"spoke{k}", [hub, tip], color="#2980b9" if k else "#f39c12",
+                           width=2.0))
     return shapes
 
 
@@ -263,7 +274,7 @@ MODEL = Model(
         Param("phi0", 0.0, "rad", "initial spin angle phi(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw, dim=3),  # seen in the animation's oblique_view()
     sample_ranges=RANGES,
     display={
         "psi": Display("axle angle psi", 180.0 / math.pi, "deg"),

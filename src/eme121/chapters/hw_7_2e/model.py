@@ -47,7 +47,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Polyline3D
+from ...display.sketch import Path, Sketch, maximum, sqrt
 from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
@@ -307,8 +307,10 @@ def spin_initial(axis=1, Omega=DEFAULT_OMEGA, kick=DEFAULT_KICK):
 
 def dcm_body_to_inertial(e):
     """The 3x3 matrix whose columns are B's axes in N, for Euler parameters ``e`` (sympy's
-    quaternion convention; the tests compare it with ``N.dcm(B)``). ``e`` is normalized."""
-    e0, e1, e2, e3 = np.asarray(e, float) / np.linalg.norm(e)
+    quaternion convention; the tests compare it with ``N.dcm(B)``). ``e`` is normalized.
+    Numbers or expressions (an array of objects then)."""
+    norm = sqrt(e[0] ** 2 + e[1] ** 2 + e[2] ** 2 + e[3] ** 2)
+    e0, e1, e2, e3 = (e[i] / norm for i in range(4))
     return np.array([
         [e0**2 + e1**2 - e2**2 - e3**2, 2 * (e1 * e2 - e0 * e3), 2 * (e1 * e3 + e0 * e2)],
         [2 * (e1 * e2 + e0 * e3), e0**2 - e1**2 + e2**2 - e3**2, 2 * (e2 * e3 - e0 * e1)],
@@ -319,38 +321,52 @@ def dcm_body_to_inertial(e):
 def box_edges(p):
     """Edges (a, b, c) along axes 1, 2, 3 of the uniform box with the body's principal moments,
     a^2 = 6 (I_2 + I_3 - I_1) / m etc., scaled so the longest is ``BOX_SCALE`` (the drawing
-    does not know the mass)."""
+    does not know the mass). Numbers or expressions."""
     I = (p["I_1"], p["I_2"], p["I_3"])
-    sq = [max(I[(i + 1) % 3] + I[(i + 2) % 3] - I[i], 0.0) for i in range(3)]
-    edges = np.sqrt(sq)
-    return BOX_SCALE * edges / edges.max()
+    edges = [sqrt(maximum(I[(i + 1) % 3] + I[(i + 2) % 3] - I[i], 0.0)) for i in range(3)]
+    longest = maximum(maximum(edges[0], edges[1]), edges[2])
+    return np.array([BOX_SCALE * edge / longest for edge in edges])
+
+
+def _nonzero(n):
+    """``n`` where it is positive, else 1 (a divisor for a vector of length ``n``, zero where
+    ``n`` is): numbers or expressions (sympy's Piecewise)."""
+    if hasattr(n, "free_symbols"):
+        return sp.Piecewise((n, n > 0), (1.0, True))
+    return n if n > 0 else 1.0
 
 
 def draw(t, y, p):
     """The inertia-equivalent box (its two faces normal to axis 1 and the four edges joining
     them), the three body axes (1 red, 2 green, 3 blue), and the angular momentum H (fixed in
-    space, black). Coordinates: N, z up, the mass centre at the origin."""
+    space, black; a point at the centre while the body is at rest). Coordinates: N, z up, the
+    mass centre at the origin; traced once, in space (see eme121.display.sketch), seen in the
+    animation's oblique view."""
     C = dcm_body_to_inertial(y[3:7])
-    a, b, c = box_edges(p) / 2
-    corners = np.array([[sx * a, sy * b, sz * c] for sx in (-1, 1)
-                        for sy, sz in ((-1, -1), (1, -1), (1, 1), (-1, 1))]) @ C.T
+
+    def world(v):  # C v
+        return tuple(C[i, 0] * v[0] + C[i, 1] * v[1] + C[i, 2] * v[2] for i in range(3))
+
+    a, b, c = (edge / 2 for edge in box_edges(p))
+    corners = [world((sx * a, sy * b, sz * c)) for sx in (-1, 1)
+               for sy, sz in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    origin = (0.0, 0.0, 0.0)
     shapes = []
     for k, name in enumerate(("face_minus1", "face_plus1")):
         loop = corners[4 * k:4 * k + 4]
-        shapes.append(Polyline3D(name, np.vstack([loop, loop[:1]]), color="#7f8c8d", width=1.5))
+        shapes.append(Path(name, [*loop, loop[0]], color="#7f8c8d", width=1.5))
     for k in range(4):
-        shapes.append(Polyline3D(f"edge{k}", np.vstack([corners[k], corners[4 + k]]),
-                                 color="#7f8c8d", width=1.5))
+        shapes.append(Path(f"edge{k}", [corners[k], corners[4 + k]], color="#7f8c8d", width=1.5))
     length = 0.75 * BOX_SCALE
     for i, color in enumerate(("#c0392b", "#27ae60", "#2980b9")):
-        shapes.append(Polyline3D(f"axis{i + 1}", np.vstack([np.zeros(3), length * C[:, i]]),
-                                 color=color, width=3.0))
-    h_body = np.array([p["I_1"] * y[0], p["I_2"] * y[1], p["I_3"] * y[2]])
-    h = C @ h_body
-    n = np.linalg.norm(h)
-    if n > 0:
-        shapes.append(Polyline3D("H", np.vstack([np.zeros(3), 1.1 * BOX_SCALE * h / n]),
-                                 color="#000000", width=2.0))
+        shapes.append(Path(f"axis{i + 1}", [origin, tuple(length * C[j, i] for j in range(3))],
+                           color=color, width=3.0))
+    h_body = (p["I_1"] * y[0], p["I_2"] * y[1], p["I_3"] * y[2])
+    h = world(h_body)
+    # |H| = |h_body| (C is a rotation)
+    n = _nonzero(sqrt(h_body[0] ** 2 + h_body[1] ** 2 + h_body[2] ** 2))
+    shapes.append(Path("H", [origin, tuple(1.1 * BOX_SCALE * hi / n for hi in h)],
+                       color="#000000", width=2.0))
     return shapes
 
 
@@ -389,7 +405,7 @@ MODEL = Model(
                 low=-1.0, high=1.0, strict_low=False, strict_high=False) for i in range(4)),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw, dim=3),  # seen in the animation's oblique_view()
     param_check=check_triangle,
     sample_ranges=RANGES,
     display={

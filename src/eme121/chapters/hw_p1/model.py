@@ -48,9 +48,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
@@ -233,26 +231,28 @@ def pivot_height(L):
 
 
 def draw(t, y, p):
+    """The track and the wall, the spring to the cart, the cart on its wheels, the mast up to
+    the pivot, the rod and the mass (traced once: see eme121.display.sketch)."""
     x, theta = y[0], y[1]
     L = p["L"]
-    pivot = np.array([x, pivot_height(L)])
-    bob = pivot + L * np.array([math.sin(theta), math.cos(theta)])
-    box = np.array([[x - CART_HALF, 0.04], [x + CART_HALF, 0.04], [x + CART_HALF, DECK],
-                    [x - CART_HALF, DECK], [x - CART_HALF, 0.04]])
-    wheels = [Circle(f"wheel_{i}", np.array([x + s * 0.6 * CART_HALF, 0.02]), 0.02,
-                     color="#2c3e50") for i, s in enumerate((-1, 1))]
-    anchor = np.array([WALL, 0.07])
+    pivot = (x, pivot_height(L))
+    bob = (pivot[0] + L * sin(theta), pivot[1] + L * cos(theta))
+    box = [(x - CART_HALF, 0.04), (x + CART_HALF, 0.04), (x + CART_HALF, DECK),
+           (x - CART_HALF, DECK), (x - CART_HALF, 0.04)]
+    wheels = [Disk(f"wheel_{i}", (x + s * 0.6 * CART_HALF, 0.02), 0.02, color="#2c3e50")
+              for i, s in enumerate((-1, 1))]
+    anchor = (WALL, 0.07)
     return [
-        Polyline("track", np.array([[WALL, 0.0], [1.2, 0.0]]), color="#7f8c8d", width=2.0),
-        Polyline("wall", np.array([[WALL, 0.0], [WALL, 0.4]]), color="#7f8c8d", width=3.0),
-        Polyline("spring", spring(anchor, np.array([x - CART_HALF, anchor[1]]), coils=10,
-                                  width=0.04), color="#27ae60"),
-        Polyline("cart", box, color="#2c3e50", width=2.0),
+        Path("track", [(WALL, 0.0), (1.2, 0.0)], color="#7f8c8d", width=2.0),
+        Path("wall", [(WALL, 0.0), (WALL, 0.4)], color="#7f8c8d", width=3.0),
+        Spring("spring", anchor, (x - CART_HALF, anchor[1]), color="#27ae60", coils=10,
+               spring_width=0.04),
+        Path("cart", box, color="#2c3e50", width=2.0),
         *wheels,
-        Polyline("mast", np.array([[x, DECK], pivot]), color="#2c3e50", width=2.0),
-        Polyline("rod", np.array([pivot, bob]), color="#34495e", width=2.0),
-        Circle("pivot", pivot, 0.012, color="#000000"),
-        Circle("bob", bob, 0.04, color="#c0392b"),
+        Path("mast", [(x, DECK), pivot], color="#2c3e50", width=2.0),
+        Path("rod", [pivot, bob], color="#34495e", width=2.0),
+        Disk("pivot", pivot, 0.012, color="#000000"),
+        Disk("bob", bob, 0.04, color="#c0392b"),
     ]
 
 
@@ -278,7 +278,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
     breakpoints=(FORCING.breakpoint,),  # the push ends: the slope of F jumps to zero

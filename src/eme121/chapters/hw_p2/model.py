@@ -50,9 +50,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
@@ -249,34 +247,33 @@ def work_of_force(run):
 
 def draw(t, y, p):
     """The cart low on its wheels with a mast up to the pin (so that the hanging bar clears the
-    ground), the spring to the wall, the bar and its centre of mass."""
-    x, theta = float(y[0]), float(y[1])
+    ground), the spring to the wall, the bar and its centre of mass (traced once: see
+    eme121.display.sketch)."""
+    x, theta = y[0], y[1]
     l, a = p["l"], p["a"]
     w, h = 0.5 * l, 0.18 * l  # the cart body
     r = 0.05 * l  # wheel radius
     ground = -1.25 * l  # the pin is at y = 0, a mast's height above the cart
     wall = -1.6 * l
     base = ground + 2 * r
-    pin = np.array([x, 0.0])
-    body = np.array([[x - w / 2, base], [x + w / 2, base], [x + w / 2, base + h],
-                     [x - w / 2, base + h], [x - w / 2, base]])
-    mast = np.array([[x, base + h], pin])
-    e = np.array([math.sin(theta), math.cos(theta)])
-    tip = pin + l * e
+    pin = (x, 0.0)
+    body = [(x - w / 2, base), (x + w / 2, base), (x + w / 2, base + h), (x - w / 2, base + h),
+            (x - w / 2, base)]
+    mast = [(x, base + h), pin]
+    e = (sin(theta), cos(theta))
+    tip = (pin[0] + l * e[0], pin[1] + l * e[1])
     return [
-        Polyline("ground", np.array([[wall, ground], [2.2 * l, ground]]), color="#7f8c8d",
-                 width=1.5),
-        Polyline("wall", np.array([[wall, ground], [wall, base + 2 * h]]), color="#7f8c8d",
-                 width=2.0),
-        Polyline("spring", spring([wall, base + h / 2], [x - w / 2, base + h / 2], coils=8,
-                                  width=0.06 * l), color="#27ae60"),
-        Polyline("cart", body, color="#2c3e50", width=2.0),
-        Polyline("mast", mast, color="#2c3e50", width=2.0),
-        Circle("wheel_left", np.array([x - w / 3, ground + r]), r, color="#2c3e50"),
-        Circle("wheel_right", np.array([x + w / 3, ground + r]), r, color="#2c3e50"),
-        Polyline("bar", np.array([pin, tip]), color="#c0392b", width=4.0),
-        Circle("pin", pin, 0.025 * l, color="#000000"),
-        Circle("centre_of_mass", pin + a * e, 0.035 * l, color="#f1c40f"),
+        Path("ground", [(wall, ground), (2.2 * l, ground)], color="#7f8c8d", width=1.5),
+        Path("wall", [(wall, ground), (wall, base + 2 * h)], color="#7f8c8d", width=2.0),
+        Spring("spring", (wall, base + h / 2), (x - w / 2, base + h / 2), color="#27ae60",
+               coils=8, spring_width=0.06 * l),
+        Path("cart", body, color="#2c3e50", width=2.0),
+        Path("mast", mast, color="#2c3e50", width=2.0),
+        Disk("wheel_left", (x - w / 3, ground + r), r, color="#2c3e50"),
+        Disk("wheel_right", (x + w / 3, ground + r), r, color="#2c3e50"),
+        Path("bar", [pin, tip], color="#c0392b", width=4.0),
+        Disk("pin", pin, 0.025 * l, color="#000000"),
+        Disk("centre_of_mass", (pin[0] + a * e[0], pin[1] + a * e[1]), 0.035 * l, color="#f1c40f"),
     ]
 
 
@@ -305,7 +302,7 @@ MODEL = Model(
         Param("theta_dot0", 0.0, "rad/s", "initial rate theta'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     param_check=check_params,
     sample_ranges=RANGES,
     power="power",

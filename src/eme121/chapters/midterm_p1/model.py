@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 
-from ...display.geometry import Circle, Polyline
+from ...display.sketch import Disk, Path, Sketch, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
 from ...symbolic.mechanics import (
@@ -162,26 +162,32 @@ def derive() -> Derivation:
 
 # --- drawing ---------------------------------------------------------------------------------
 
+# the guide's half circle, angles from the top: constants
+_GUIDE = np.linspace(-math.pi / 2, math.pi / 2, 61)
+_GUIDE_SIN, _GUIDE_COS = np.sin(_GUIDE).tolist(), np.cos(_GUIDE).tolist()
+
+
 def draw(t, y, p):
+    """The half-disk guide, the cart riding on it, the rod and the bob (traced once: see
+    eme121.display.sketch)."""
     theta, phi = y[0], y[1]
     R, L = p["R"], p["L"]
-    s = np.linspace(-math.pi / 2, math.pi / 2, 61)
     h = 0.06 * R  # the cart is drawn as a small box whose centre rides on the circle of radius R
     surface = R - h  # the guide's surface, just under the cart (the model neglects the cart's size)
-    guide = np.column_stack([surface * np.sin(s), surface * np.cos(s)])
-    guide = np.vstack([guide, [[-surface, 0.0]]])  # close along the base: a half disk
-    e_r = np.array([math.sin(theta), math.cos(theta)])
-    e_t = np.array([math.cos(theta), -math.sin(theta)])
-    cart = R * e_r
-    box = np.array([cart + h * (a * e_t + b * e_r) for a, b in
-                    ((-1.5, -1), (1.5, -1), (1.5, 1), (-1.5, 1), (-1.5, -1))])
-    bob = cart + L * np.array([math.sin(theta + phi), math.cos(theta + phi)])
+    guide = [(surface * si, surface * co) for si, co in zip(_GUIDE_SIN, _GUIDE_COS)]
+    guide.append((-surface, 0.0))  # close along the base: a half disk
+    e_r = (sin(theta), cos(theta))
+    e_t = (cos(theta), -sin(theta))
+    cart = (R * e_r[0], R * e_r[1])
+    box = [(cart[0] + h * (a * e_t[0] + b * e_r[0]), cart[1] + h * (a * e_t[1] + b * e_r[1]))
+           for a, b in ((-1.5, -1), (1.5, -1), (1.5, 1), (-1.5, 1), (-1.5, -1))]
+    bob = (cart[0] + L * sin(theta + phi), cart[1] + L * cos(theta + phi))
     return [
-        Polyline("guide", guide, color="#7f8c8d", width=2.0),
-        Polyline("cart", box, color="#2c3e50", width=2.0),
-        Polyline("rod", np.array([cart, bob]), color="#34495e", width=2.0),
-        Circle("pin", cart, 0.25 * h, color="#000000"),
-        Circle("bob", bob, 0.8 * h, color="#c0392b"),
+        Path("guide", guide, color="#7f8c8d", width=2.0),
+        Path("cart", box, color="#2c3e50", width=2.0),
+        Path("rod", [cart, bob], color="#34495e", width=2.0),
+        Disk("pin", cart, 0.25 * h, color="#000000"),
+        Disk("bob", bob, 0.8 * h, color="#c0392b"),
     ]
 
 
@@ -205,7 +211,7 @@ MODEL = Model(
         Param("phi_dot0", 0.0, "rad/s", "initial rate phi'(0)"),
     ],
     derive=derive,
-    geometry=draw,
+    geometry=Sketch(draw),
     sample_ranges=RANGES,
     conditions=(
         Condition("leaves guide", "N >= 0", "the guide can only push: where N reaches zero the "

@@ -40,9 +40,7 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from ...display.geometry import Circle, Polyline, spring
+from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Condition, Derivation, Display, Example, Model, Param
 from ...symbolic.mechanics import (
@@ -183,38 +181,41 @@ def derive() -> Derivation:
 
 # --- drawing ------------------------------------------------------------------------------------
 
-TICK = 0.1  # m, spacing of the ground marks
+TICK = 0.5  # spacing of the ground marks, in radii (0.1 m at the default R = 0.2 m)
+N_TICKS = int(4.8 / TICK)  # the marks along the ground, under -2.4 R .. 2.4 R
 
 
 def draw(t, y, p):
     """The mechanism in a view that follows the cylinder: its centre stays at (0, R) and the
-    ground marks (every 0.1 m) move back as it rolls forward by R theta."""
+    ground marks (every R/2, 0.1 m at the default R) move back as it rolls forward by R theta
+    (traced once: see eme121.display.sketch; the marks are a fixed number, so their spacing
+    follows R)."""
     theta, x = y[0], y[1]
     R = p["R"]
-    c = np.array([0.0, R])
-    e = np.array([math.sin(theta), math.cos(theta)])  # the slot direction, B.y
-    n = np.array([e[1], -e[0]])                        # across the slot, B.x
-    mass = c + x * e
+    c = (0.0, R)
+    e = (sin(theta), cos(theta))  # the slot direction, B.y
+    n = (e[1], -e[0])             # across the slot, B.x
+    mass = (c[0] + x * e[0], c[1] + x * e[1])
     w = 0.06 * R
-    shift = (R * theta) % TICK
-    n_ticks = int(4.8 * R / TICK)
-    ticks = [Polyline(f"ground_mark_{i}",
-                      np.array([[u, 0.0], [u - 0.3 * TICK, -0.3 * TICK]]), color="#7f8c8d")
-             for i, u in enumerate(-2.4 * R + i * TICK + (TICK - shift) for i in range(n_ticks))]
-    coil = (spring(c, mass, coils=8, width=0.8 * w) if abs(x) > 1e-6
-            else np.array([c, c]))
+    tick = TICK * R
+    shift = (R * theta) % tick
+    ticks = [Path(f"ground_mark_{i}", [(u, 0.0), (u - 0.3 * tick, -0.3 * tick)], color="#7f8c8d")
+             for i, u in enumerate(-2.4 * R + i * tick + (tick - shift) for i in range(N_TICKS))]
+
+    def at(a, b):  # c + a e + b n
+        return (c[0] + a * e[0] + b * n[0], c[1] + a * e[1] + b * n[1])
+
     return [
-        Polyline("ground", np.array([[-2.5 * R, 0.0], [2.5 * R, 0.0]]), color="#7f8c8d",
-                 width=2.0),
+        Path("ground", [(-2.5 * R, 0.0), (2.5 * R, 0.0)], color="#7f8c8d", width=2.0),
         *ticks,
-        Circle("cylinder", c, R, color="#d5dbdb"),
-        Polyline("slot", np.array([c - R * e + w * n, c + R * e + w * n, c + R * e - w * n,
-                                   c - R * e - w * n, c - R * e + w * n]), color="#2c3e50"),
+        Disk("cylinder", c, R, color="#d5dbdb"),
+        Path("slot", [at(-R, w), at(R, w), at(R, -w), at(-R, -w), at(-R, w)], color="#2c3e50"),
         # a radius painted across the slot shows the rotation
-        Polyline("radius_mark", np.array([c, c + 0.8 * R * n]), color="#2980b9", width=2.0),
-        Polyline("spring", coil, color="#2c3e50"),
-        Circle("centre", c, 0.04 * R, color="#000000"),
-        Circle("mass", mass, 1.6 * w, color="#c0392b"),
+        Path("radius_mark", [c, at(0.0, 0.8 * R)], color="#2980b9", width=2.0),
+        # (at x = 0 the spring has no length: drawn as the one point c)
+        Spring("spring", c, mass, color="#2c3e50", coils=8, spring_width=0.8 * w),
+        Disk("centre", c, 0.04 * R, color="#000000"),
+        Disk("mass", mass, 1.6 * w, color="#c0392b"),
     ]
 
 
@@ -258,7 +259,7 @@ MODEL = Model(
         Condition("slip", "Abs(F_f) <= mu*N", "rolling without slip needs the friction within "
                   "mu N", example=Example(3.0, params={"tau0": 10.0})),
     ),
-    geometry=draw,
+    geometry=Sketch(draw),
     display={
         "theta": Display("rotation theta", 1.0, "rad"),
         "x": Display("slider position x", 1000.0, "mm"),
