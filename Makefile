@@ -9,14 +9,14 @@ PORT   ?= 8000
 # every page; each click loads 43 MB of wasm in a software renderer, 30-140 s): VIEWERS=all for
 # every page
 VIEWERS ?= one
-# the largest first visit of a page, MB (issue 11's goal): BokehJS (1.65 MB) is not part of it,
-# the explorers fetch it on demand and check-site proves no first visit loads it
+# the largest first visit of a page, MB (issue 11's goal)
 PAGE_LIMIT_MB ?= 5
+NODE_STAMP := node_modules/.eme121-installed
 # TeX set for `make pdf` (Debian packages; measured as the smallest that builds the book)
 TEX_PACKAGES := latexmk texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended \
                 texlive-xetex fonts-freefont-otf lmodern poppler-utils
 
-.PHONY: all book executed test lint pdf pdf-deps check-site browser-deps serve lab bench clean venv
+.PHONY: all book executed test lint pdf pdf-deps check-site browser-deps node-deps serve lab bench clean venv
 
 all: book
 
@@ -33,8 +33,16 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/rerun analytics disable >/dev/null 2>&1 || true
 	touch $(STAMP)
 
+# the site's JavaScript dependencies (uPlot), from the npm registry, exactly as package-lock.json
+# pins them
+node-deps: $(NODE_STAMP)
+
+$(NODE_STAMP): package.json package-lock.json
+	npm ci --no-audit --no-fund --loglevel=error
+	touch $(NODE_STAMP)
+
 # the site: every notebook executed afresh, warnings are errors
-book: $(STAMP) executed
+book: $(STAMP) $(NODE_STAMP) executed
 	$(BIN)/python -m eme121.web.viewer _extra
 	$(BIN)/jupyter-book build . --all -W -n --keep-going
 	@# the PDF is served beside the site once built (make pdf copies it too)
@@ -47,7 +55,8 @@ executed: $(STAMP)
 
 # tests/ and every notebook (nbval), two workers, one notebook per worker; the 15 slowest are listed.
 # The browser and TeX tests need chromium and xelatex: installed first, so none of them skips
-test: $(STAMP) lint browser-deps pdf-deps
+# (the JavaScript's own tests, tests/js, run under Node's test runner inside it: test_js_*.py)
+test: $(STAMP) $(NODE_STAMP) lint browser-deps pdf-deps
 	$(BIN)/python -m pytest -n 2 --dist loadfile --durations=15
 
 # the linters: ruff (configuration and its few justified exceptions: pyproject.toml, [tool.ruff])
@@ -74,7 +83,7 @@ browser-deps:
 	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium chromium-driver; }
 
 # the built site in a real (headless) browser, served on 127.0.0.1: see tools/check_site.py
-check-site: $(STAMP) browser-deps
+check-site: $(STAMP) $(NODE_STAMP) browser-deps
 	@test -d _build/html || { echo "no site yet: run 'make book' (and 'make pdf') first"; exit 1; }
 	$(BIN)/python tools/check_site.py _build/html --viewers $(VIEWERS) --page-limit-mb $(PAGE_LIMIT_MB)
 
@@ -85,10 +94,11 @@ serve:
 lab: $(STAMP)
 	$(BIN)/jupyter lab --ip 127.0.0.1 --no-browser book
 
-bench: $(STAMP)
+bench: $(STAMP) $(NODE_STAMP)
 	$(BIN)/python bench/bench_lab1.py
 	$(BIN)/python bench/bench_sweep.py
 	$(BIN)/python bench/bench_startup.py
+	$(BIN)/python bench/bench_js.py
 
 clean:
 	rm -rf _build _extra/rerun-viewer _extra/recordings .pytest_cache

@@ -47,7 +47,7 @@ sphinx:
     - sphinx_exercise
     - eme121.sphinxext.latex
     - eme121.sphinxext.site
-    - eme121.sphinxext.explorer
+    - eme121.sphinxext.live
     - eme121.sphinxext.course
     - eme121.sphinxext.errata
   config:

@@ -154,38 +154,6 @@ def test_a_redirect_is_one_request_counted_once_per_hop():
     assert s.requests == 2 and s.bytes == 10 and s.outside == []
 
 
-# --- BokehJS on demand ------------------------------------------------------------------------
-
-B = "http://127.0.0.1:1/_static/eme121-bokeh/"
-
-
-@pytest.mark.parametrize("url, bokeh", [
-    (B + "bokeh-3.9.2.min.js", True), (B + "bokeh-widgets-3.9.2.min.js?v=1a2b", True),
-    ("http://127.0.0.1:1/js/bokeh.min.js", True), ("http://127.0.0.1:1/js/bokeh-gl-3.1.0.js", True),
-    ("http://127.0.0.1:1/_images/bokeh-plot.png", False), ("http://127.0.0.1:1/book/bokeh.html", False),
-    ("http://127.0.0.1:1/_static/mybokeh.min.js", False), ("http://127.0.0.1:1/_static/doctools.js", False),
-])
-def test_bokehjs_is_told_by_its_file_name(url, bokeh):
-    assert bool(network.BOKEHJS.search(url)) == bokeh
-
-
-def test_bokehjs_on_the_first_visit_or_fetched_twice_is_a_fault():
-    page, core, widgets = "http://127.0.0.1:1/book/lab.html", B + "bokeh-3.9.2.min.js", B + "bokeh-widgets-3.9.2.min.js"
-    # the explorers fetched it once after the first visit: right
-    assert network.bokehjs_faults([page], [core, widgets]) == []
-    # with the page: the lazy load regressed
-    [fault] = network.bokehjs_faults([page, core, widgets], [])
-    assert fault == ("BokehJS fetched on the first visit, before any explorer was near: "
-                     "/_static/eme121-bokeh/bokeh-3.9.2.min.js, /_static/eme121-bokeh/bokeh-widgets-3.9.2.min.js "
-                     "(it loads on demand)")
-    # each of two explorers loading its own copy
-    faults = network.bokehjs_faults([page], [core, widgets, core, widgets])
-    assert faults == [f"BokehJS /_static/eme121-bokeh/{n} fetched 2 times: a page's explorers share one load"
-                      for n in ("bokeh-3.9.2.min.js", "bokeh-widgets-3.9.2.min.js")]
-
-
-# --- the console ----------------------------------------------------------------------------
-
 def test_console_faults_keep_severe_entries_and_tolerate_listed_vendor_messages():
     entries = [
         {"level": "SEVERE", "message": "http://127.0.0.1:1/book/x.html 61:12 Uncaught SyntaxError: "
@@ -217,7 +185,7 @@ def test_summary_table_names_the_heaviest_page_and_the_totals():
     table = summary.summary_table([light, heavy], link_faults=0)
     assert "pages: 2   requests: 60   leaving 127.0.0.1: 1" in table
     assert "heaviest first visit: book/labs/lab1.html 4.20 MB (limit 5 MB)" in table
-    assert "viewers ok: 1/1   explorers ok: 1/2   link faults: 0" in table
+    assert "viewers ok: 1/1   live explorers ok: 1/2   link faults: 0" in table
 
 
 def png(pixels) -> bytes:
@@ -273,65 +241,23 @@ def test_the_server_serves_the_folder_on_localhost_and_logs_what_it_answered(sit
     assert ("/a.wasm", 200) in serve.QuietHandler.served and ("/missing.html", 404) in serve.QuietHandler.served
 
 
-def test_the_browser_checks_on_a_fixture_page(tmp_path, capsys):
-    """The explorer contract in a real browser: a range input moved by move() and by an arrow
-    key, an ARIA slider inside a shadow root (as bokeh renders), and one whose signature() never
-    changes; raw math without MathJax; a console error of the page's own."""
+def test_the_browser_checks_on_a_fixture_page(tmp_path, capsys, monkeypatch):
+    """The live explorers' contract in a real browser: one that works (its 20 moves timed), one
+    whose move() fails, one that never draws; raw math without MathJax; a console error of the
+    page's own."""
     requires.browser()
+    monkeypatch.setattr(importlib.import_module("site_check.explorer"), "EXPLORER_TIMEOUT", 3.0)
     (tmp_path / "index.html").write_text((ROOT / "tests" / "data" / "site_check_explorers.html").read_text())
     assert cli.main([str(tmp_path), "--viewers", "none"]) == 1
     out = capsys.readouterr().out
     faults = [line for line in out.splitlines() if line.startswith("FAULT ")]
-    assert "explorers ok: 2/3" in out and "leaving 127.0.0.1: 0" in out
-    assert any("explorer broken: signature() did not change after move('x', ±1)" in f for f in faults)
-    assert any("explorer broken: an arrow key" in f for f in faults)
+    assert "live explorers ok: 1/3" in out and "leaving 127.0.0.1: 0" in out
+    assert any("live explorer broken: move('x'): Error: no such slider" in f for f in faults)
+    assert any("live explorer never: no run drawn within 3 s" in f and "'loading'" in f for f in faults)
     assert any("math not rendered" in f for f in faults) and any("raw TeX" in f for f in faults)
     assert any('console: ' in f and "an error of ours" in f for f in faults)
-    assert not any("explorer lab1" in f or "explorer shadow" in f for f in faults)
-
-
-def test_the_browser_check_loads_real_explorers_on_demand_and_catches_bokehjs_with_the_page(tmp_path, capsys):
-    """Two chapter pages at depth 2 with a real explorer below the fold: one as the site builds
-    it (BokehJS on demand: the check scrolls to it, it draws, its slider moves), one as the site
-    was before (BokehJS in the head): that one's first visit is a fault."""
-    requires.browser()
-    from sphinx.util.osutil import relative_uri
-
-    from eme121 import models
-    from eme121.sphinxext import explorer as ext
-    from eme121.web import explorer as es
-
-    spec = es.Spec("lab1", (es.Slider("f", (0.5, 1.0, 2.0), "Hz", default=1.0),),
-                   ((es.TIME, es.Series("theta", "θ (deg)", es.DEG)),), 2.0, n_points=41)
-    explorer = es.offline_explorer(models.get("lab1"), spec).html
-    for source, name in zip(ext.bokeh_files(), ext.static_names()):
-        (tmp_path / "_static" / name).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / "_static" / name).write_bytes(source.read_bytes())
-    (tmp_path / "_static" / ext.SCRIPT).write_bytes((ext.STATIC / ext.SCRIPT).read_bytes())
-    script = f'<script defer src="../../_static/{ext.SCRIPT}"></script>'  # as the extension adds it
-    spacer = '<div style="height:4000px">the problem statement</div>'
-    config = ext.page_config(lambda other, resource=False: relative_uri("book/04-labs/lazy.html", other))
-    write(tmp_path, "index.html", '<a href="book/04-labs/lazy.html">lazy</a>')
-    (tmp_path / "favicon.ico").write_bytes(b"")  # no 404 for the icon the fixture pages lack
-    write(tmp_path, "book/04-labs/lazy.html", f'<script id="{ext.CONFIG_ID}" type="application/json">'
-                                              f'{config}</script>{script}{spacer}{explorer}')
-    head = "".join(f'<script src="../../_static/{n}"></script>' for n in ext.static_names())
-    write(tmp_path, "book/04-labs/eager.html", f"{head}{script}{spacer}{explorer}")
-    assert cli.main([str(tmp_path), "--viewers", "none"]) == 1
-    out = capsys.readouterr().out
-    faults = [line for line in out.splitlines() if line.startswith("FAULT ")]
-    assert faults == ["FAULT book/04-labs/eager.html: BokehJS fetched on the first visit, before any "
-                      "explorer was near: " + ", ".join(f"/_static/{n}" for n in ext.static_names())
-                      + " (it loads on demand)"]
-    assert "explorers ok: 2/2" in out and "leaving 127.0.0.1: 0" in out
-    size = sum(f.stat().st_size for f in ext.bokeh_files())
-    lazy = re.search(r"check_site: book/04-labs/lazy.html: ([\d.]+) MB \(\+([\d.]+) MB of BokehJS on demand\)", out)
-    first, later = map(float, lazy.groups())
-    assert first < 0.2  # the page itself: its explorer's data, no BokehJS
-    assert abs(later - size / 1e6) <= 0.01  # the two bundles (with their answers' headers)
-    eager = re.search(r"check_site: book/04-labs/eager.html: ([\d.]+) MB \(\+([\d.]+) MB", out)
-    # all of BokehJS in the first visit, none on demand
-    assert float(eager.group(1)) > size / 1e6 and float(eager.group(2)) == 0.0
+    assert not any("live explorer good" in f for f in faults)
+    assert re.search(r"slider move to redrawn plots, all pages: median \d+ ms, p95 \d+ ms", out)
 
 
 def test_one_viewer_click_over_several_browsers():
@@ -371,14 +297,14 @@ def test_every_snippet_the_code_runs_is_in_snippets_js_and_every_one_there_is_ru
     for name in used:  # a body as execute_script runs it: no function wrapper, arguments and return kept
         body = snippets.snippet(name)
         assert body.strip() and not body.lstrip().startswith("function " + name)
-    assert "arguments[0]" in snippets.snippet("explorerReady") and "return {ready" in snippets.snippet("explorerReady")
+    assert "arguments[0]" in snippets.snippet("liveReady") and "return {ready" in snippets.snippet("liveReady")
     assert snippets.snippet("mathReport").startswith("const done = arguments[arguments.length - 1];")
 
 
 def test_an_unknown_snippet_is_an_error_that_names_the_known_ones():
-    known = r"no snippet 'explorerRedy' in snippets\.js; it has: .*explorerReady"
+    known = r"no snippet 'liveRedy' in snippets\.js; it has: .*liveReady"
     with pytest.raises(snippets.SnippetError, match=known):
-        snippets.snippet("explorerRedy")
+        snippets.snippet("liveRedy")
 
 
 def test_snippets_js_is_read_strictly(tmp_path):

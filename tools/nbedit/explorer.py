@@ -1,12 +1,13 @@
-"""nbedit script of helper "explorer" (issue 11, item 4): the offline explorers.
+"""nbedit script of helper "explorer" (issue 11, item 4; issue 18): the live explorers.
 
 Usage: $PY tools/nbedit/explorer.py book/**/*.ipynb   (idempotent; touches only its own cells)
 
 In each chapter notebook's ``## Explorer`` section:
 - the section's heading cell becomes ours (role ``explorer-intro``): ``## Explorer`` and a
-  paragraph on the offline explorer, its sliders taken from the chapter's ``explorer.py``;
-- one code cell per model of the notebook that has an offline explorer (role
-  ``explorer-offline-<model id>``): ``offline_explorer("<id>")``;
+  paragraph on the live explorer, its featured controls taken from the chapter's ``explorer.py``;
+- one code cell per model of the notebook that has an explorer (role
+  ``explorer-offline-<model id>``, its name from when the explorers were grids):
+  ``live_explorer("<id>")``;
 - the section's original text is kept under ``### The live explorer`` (role ``explorer-live``),
   followed by the original ``explorer(...)`` cell(s), which now show a note pointing to ``make lab``.
 A notebook without a ``## Explorer`` section (or whose models have no offline explorer) is left
@@ -34,39 +35,32 @@ def mark(cell, name):
 
 
 def intro_text(specs, model_ids):
-    from eme121.web.explorer import slider_summary
+    from eme121.model import registry
 
     head = ["## Explorer", ""]
-    if len(model_ids) == 1:
-        spec = specs[model_ids[0]]
-        n = 1
-        for s in spec.sliders:
-            n *= len(s.values)
-        head.append(
-            f"Move a slider and the plots switch to another run: {slider_summary(spec)}, the "
-            f"{n} combinations precomputed by the engine's sweep, so the explorer works on the "
-            f"static site, offline, without a kernel (the others at their defaults; "
-            f"{spec.t_end:g} s simulated). A run that leaves the model's validity stops there and "
-            f"the status line says why.")
-    else:
-        head.append("Move a slider and the plots switch to another precomputed run (the engine's "
-                    "sweep), so the explorers work on the static site, offline, without a kernel; "
-                    "the other parameters stay at their defaults:")
-        head.append("")
-        for mid in model_ids:
-            spec = specs[mid]
-            head.append(f"- `{mid}` ({spec.t_end:g} s): {slider_summary(spec)};")
-        head[-1] = head[-1][:-1] + "."
-        head.append("")
-        head.append("A run that leaves the model's validity stops there and the status line says why.")
-    head += ["", "Any other value, or any other parameter, needs the live explorer further down "
-             "(a running kernel: `make lab`) or the command line."]
+    names = ", ".join(f"`{m}`" for m in model_ids)
+    featured = []
+    for mid in model_ids:
+        featured += [f"${s.tex or s.label or s.name}$" for s in specs[mid].sliders]
+    featured = ", ".join(dict.fromkeys(featured))
+    n = max(len(registry.get(m).param_info) + len(registry.get(m).initial_info) for m in model_ids)
+    head.append(
+        "The model runs in this page, as the course's MATLAB GUIs did: every parameter and "
+        f"initial condition ({n} in all; {featured} first) is a slider with a number box that "
+        "takes any value in its valid range, and so is the run length. Each change runs the "
+        "equations derived above, printed to JavaScript, with the same integrator and step "
+        "control as the Python path (DOP853), and redraws the plots and the animated mechanism "
+        "(play, pause, scrub). A run that leaves the model's validity stops there and the "
+        "status line says why; a value out of range is refused with its range."
+        + (f" One explorer per model: {names}." if len(model_ids) > 1 else ""))
+    head += ["", "In the PDF, the figure is the explorer's starting run. With a running kernel "
+             "(`make lab`) the kernel explorer further down runs the Python engine itself."]
     return "\n".join(head)
 
 
 def offline_source(mid):
-    return ("from eme121.notebook.explorers import offline_explorer\n\n"
-            f'offline_explorer("{mid}")')
+    return ("from eme121.notebook.explorers import live_explorer\n\n"
+            f'live_explorer("{mid}")')
 
 
 def edit(path: Path, specs) -> bool:

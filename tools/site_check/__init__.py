@@ -11,17 +11,16 @@ checks (:mod:`.pages`):
 - no request leaving 127.0.0.1 (the DevTools network log), no answer >= 400 (:mod:`.network`);
 - the first-visit transfer size (the browser cache emptied and disabled; the page loaded and
   left at its top, as a reader arriving sees it): the heaviest is reported, any above
-  :data:`.pages.PAGE_LIMIT` fails; and BokehJS (:data:`.network.BOKEHJS`) is not part of any
-  first visit: the explorers fetch it on demand, so a page that loads it with itself is a fault;
+  :data:`.pages.PAGE_LIMIT` fails;
 - on a page with a rerun viewer: clicking its button loads the viewer, whose canvas draws
   (a screenshot of the canvas is not uniform) (:mod:`.viewer`);
-- each offline explorer (``.eme121-explorer[data-explorer=<id>]`` and
-  ``window.eme121Explorers[<id>]``, the contract with the explorer module): scrolled into view
-  as a reader would (its dropdown opened), it must draw (``ready()``; an explorer without
-  ``ready()`` counts as drawn with the page) within :data:`.explorer.EXPLORER_TIMEOUT`; then its
-  ``signature()`` changes after ``move(<first slider>, 1)``, and after a real key press on the
-  slider element when one can be found; the page's explorers fetch each BokehJS bundle once
-  between them, from 127.0.0.1 (:mod:`.explorer`);
+- each live explorer (``.eme121-live[data-live=<id>]`` and ``window.eme121Live[<id>]``, the
+  contract with ``eme121-live.js``): scrolled into view as a reader would (its dropdown opened),
+  it must draw its first run within :data:`.explorer.EXPLORER_TIMEOUT`; 20 moves of its first
+  slider are timed from the input event to the redrawn plots (median and 95th percentile,
+  against the goals); and every model the page runs, at its defaults and at three random
+  parameter sets, must give in the browser the Python compiled path's states, status and stop
+  time (:mod:`eme121.web.agreement`, :mod:`.explorer`);
 
 and, without a browser, that every internal link, image, script and download of every HTML file
 resolves as a file (with its #anchor), as it would without JavaScript (:mod:`.links`).
@@ -30,7 +29,7 @@ Prints a summary table (:mod:`.summary`) and exits 1 with one line per fault (:m
 run by ``tools/check_site.py``). The JavaScript run in the pages is in ``snippets.js``
 (:mod:`.snippets`). The functions that need no browser (:func:`.links.check_links`,
 :func:`.network.network_summary`, :func:`.console.console_faults`,
-:func:`.summary.summary_table`, :func:`.network.bokehjs_faults`) are tested on small fixture
+:func:`.summary.summary_table`) are tested on small fixture
 pages in ``tests/test_site_check.py``.
 
 The modules import each other in one direction only (no circle): ``network``, ``console``,

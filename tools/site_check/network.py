@@ -1,17 +1,12 @@
 """What a page load cost and where it went, from the browser's DevTools network log, without a
 browser: the requests, the bytes on the wire, any request leaving 127.0.0.1, answers >= 400,
-failed loads; and whether BokehJS (:data:`BOKEHJS`) kept out of the first visit (the explorers
-fetch it on demand) and was fetched once per page."""
+failed loads."""
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from urllib.parse import urlsplit
 
 MB = 1_000_000
-# a BokehJS bundle, as the explorers' sphinx extension names it (bokeh-3.9.2.min.js,
-# bokeh-widgets-3.9.2.min.js) or as bokeh ships it (bokeh.min.js), with any ?query
-BOKEHJS = re.compile(r"/bokeh(-[a-z]+)*(-\d[\w.]*?)?(\.min)?\.js(\?|#|$)")
 LOCAL_HOSTS = ("127.0.0.1",)
 
 
@@ -85,26 +80,3 @@ def network_summary(events, local_hosts=LOCAL_HOSTS) -> NetStats:
                 stats.failed.append((urls[rid], params.get("errorText", "")))
     stats.largest = sorted(((n, urls[r]) for r, n in sizes.items()), reverse=True)[:3]
     return stats
-
-
-def bokehjs_faults(first_visit, later) -> list[str]:
-    """What is wrong with how a page fetched BokehJS, from the urls it requested on its first
-    visit and after it (scrolled to its explorers): any bundle in the first visit (the explorers
-    load it on demand), any bundle fetched twice after it (a page's explorers share one load)."""
-    faults = []
-    first = [u for u in first_visit if BOKEHJS.search(u)]
-    if first:
-        faults.append(f"BokehJS fetched on the first visit, before any explorer was near: "
-                      f"{', '.join(_path(u) for u in first)} (it loads on demand)")
-    counts: dict[str, int] = {}
-    for u in later:
-        if BOKEHJS.search(u):
-            counts[u] = counts.get(u, 0) + 1
-    for u, n in counts.items():
-        if n > 1:
-            faults.append(f"BokehJS {_path(u)} fetched {n} times: a page's explorers share one load")
-    return faults
-
-
-def _path(url: str) -> str:
-    return urlsplit(url).path

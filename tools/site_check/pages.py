@@ -1,7 +1,7 @@
 """Every page of the site in its own visit, over a few browsers side by side (:func:`check_pages`),
 and what one visit checks (:func:`check_page`): the console (:mod:`.console`), the math, the
 network and first-visit size (:mod:`.network`), the viewers on click (:mod:`.viewer`) and the
-explorers scrolled to (:mod:`.explorer`)."""
+live explorers scrolled to, moved and compared with Python (:mod:`.explorer`)."""
 from __future__ import annotations
 
 import threading
@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 
 from .browser import PAGE_TIMEOUT, Logs, browser, page_slug, wait_for
 from .console import console_faults
-from .explorer import check_explorer, load_explorer
-from .network import BOKEHJS, MB, NetStats, bokehjs_faults, is_remote, network_summary
+from .explorer import agreement, live_ids, load_live, percentiles, time_moves
+from .network import MB, NetStats, is_remote, network_summary
 from .snippets import snippet
 from .viewer import check_viewer
 
@@ -29,7 +29,8 @@ class PageResult:
     viewers_ok: int = 0
     explorers: int = 0
     explorers_ok: int = 0
-    on_demand: int = 0  # BokehJS bytes fetched after the first visit (its explorers loaded it)
+    move_ms: list[float] = field(default_factory=list)  # every slider move's time to the redraw
+    agreement: list[dict] = field(default_factory=list)  # eme121.web.agreement's rows
     seconds: float = 0.0
 
 
@@ -89,28 +90,33 @@ def check_page(driver, logs, base, page, shots=None, viewers=True, page_limit=PA
         for url in after.outside[len(net.outside):]:
             f.append(f"{page}: request leaving 127.0.0.1 (viewer loaded): {url[:120]}")
 
-    # the offline explorers, each scrolled to (BokehJS loads then), every fetch counted again
-    idents = driver.execute_script(snippet("explorerIds")) or []
-    result.explorers = len(idents)
+    # the live explorers: each scrolled to, its first run drawn, its slider moved, its models
+    # compared with the Python compiled path
+    found = live_ids(driver)
+    result.explorers = len(found)
     logs.drain()
     before = network_summary(logs.events)
-    if idents:
-        driver.execute_cdp_cmd("Network.setCacheDisabled", {"cacheDisabled": True})
-    for ident in idents:
-        err = load_explorer(driver, ident)
-        errs = [err] if err else check_explorer(driver, ident)
+    models: list[str] = []
+    for live in found:
+        err = load_live(driver, live["id"])
+        errs = [err] if err else []
+        if not err:
+            times, errs = time_moves(driver, live["id"])
+            result.move_ms += times
         f.extend(f"{page}: {e}" for e in errs)
         result.explorers_ok += not errs
-    if shots and idents:
+        models += [m for m in live["models"] if m not in models]
+    if shots and found:
         driver.save_screenshot(str(shots / f"{page_slug(page)}-explorer.png"))
-    if idents:
+    if models:
+        rows, errs = agreement(driver, models)
+        result.agreement = rows
+        f.extend(f"{page}: {e}" for e in errs)
+    if found:
         logs.settle(timeout=10)
     after = network_summary(logs.events)
-    # after the first visit, viewers' clicks included: an explorer near a viewer loads then
-    f.extend(f"{page}: {e}" for e in bokehjs_faults(net.urls, after.urls[len(net.urls):]))
     for url in after.outside[len(before.outside):]:
-        f.append(f"{page}: request leaving 127.0.0.1 (explorers loaded): {url[:120]}")
-    result.on_demand = sum(n for u, n in after.loads[len(net.loads):] if BOKEHJS.search(u))
+        f.append(f"{page}: request leaving 127.0.0.1 (explorers run): {url[:120]}")
 
     logs.drain()
     errors, _ = console_faults(logs.console)
@@ -175,8 +181,9 @@ def check_pages(base, pages, viewers="one", shots=None, workers=2, page_limit=PA
                     continue
                 finally:
                     turn.give_back(click, r)
-                lazy = f" (+{r.on_demand / MB:.2f} MB of BokehJS on demand)" if r.explorers else ""
-                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{lazy}, {r.net.requests} "
+                med, p95 = percentiles(r.move_ms)
+                live = (f", slider to redraw median {med:.0f} ms, p95 {p95:.0f} ms" if r.move_ms else "")
+                print(f"check_site: {page}: {r.net.bytes / MB:.2f} MB{live}, {r.net.requests} "
                       f"requests, {len(r.faults)} faults ({r.seconds:.0f} s)", flush=True)
                 results[index] = r
         finally:

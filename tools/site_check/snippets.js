@@ -75,61 +75,45 @@ function reveal() {
   return opened;
 }
 
-// The ids of the page's offline explorers, in the page's order.
-function explorerIds() {
-  const roots = Array.from(document.querySelectorAll(".eme121-explorer[data-explorer]"));
-  return roots.map(r => r.getAttribute("data-explorer"));
+// The ids of the page's live explorers and the models each runs, in the page's order.
+function liveIds() {
+  const roots = Array.from(document.querySelectorAll(".eme121-live[data-live]"));
+  return roots.map(r => ({id: r.getAttribute("data-live"),
+                          models: (r.getAttribute("data-models") || "").split(/\s+/).filter(Boolean)}));
 }
 
-// move(<first slider>, arguments[1]) on explorer arguments[0]; its signature() before the move.
-function explorerMove() {
-  const [id, steps] = arguments;
-  const api = (window.eme121Explorers || {})[id];
-  if (!api) return {error: "no window.eme121Explorers[" + JSON.stringify(id) + "]"};
-  const sliders = api.sliders();
-  if (!sliders || !sliders.length) return {error: "sliders() is empty"};
-  const before = String(api.signature());
-  api.move(sliders[0], steps);
-  return {slider: sliders[0], before};
+// Scrolls the live explorer arguments[0] into view, as a reader coming to it.
+function liveShow() {
+  const root = document.querySelector('.eme121-live[data-live="' + CSS.escape(arguments[0]) + '"]');
+  root.scrollIntoView({block: "start"});
 }
 
-// Scrolls the explorer into view: a reader coming to it (its IntersectionObserver loads it).
-function explorerShow() {
-  const root = document.querySelector('.eme121-explorer[data-explorer="' + CSS.escape(arguments[0]) + '"]');
-  root.scrollIntoView({block: "center"});
+// Whether the live explorer has drawn its first run, and its status line.
+function liveReady() {
+  const api = (window.eme121Live || {})[arguments[0]];
+  if (!api) return {error: "no window.eme121Live[" + JSON.stringify(arguments[0]) + "]"};
+  return {ready: !!api.ready(), status: String(api.status() || ""), controls: api.controls()};
 }
 
-// Whether the explorer is drawn, and what its note says (why not, in words).
-function explorerReady() {
-  const api = (window.eme121Explorers || {})[arguments[0]];
-  if (!api) return {error: "no window.eme121Explorers[" + JSON.stringify(arguments[0]) + "]"};
-  const root = document.querySelector('.eme121-explorer[data-explorer="' + CSS.escape(arguments[0]) + '"]');
-  const note = root && root.querySelector(".eme121-explorer-note");
-  return {ready: typeof api.ready !== "function" || !!api.ready(),
-          note: note && !note.hidden ? note.textContent.trim() : ""};
+// One slider move as a user makes it: move(name, steps), resolved once the plots are redrawn;
+// gives {ms, status} (ms: from the input event to the redraw's end), or {error}.
+function liveMove() {
+  const [id, name, steps, done] = arguments;
+  const api = (window.eme121Live || {})[id];
+  if (!api) { done({error: "no window.eme121Live[" + JSON.stringify(id) + "]"}); return; }
+  Promise.resolve(api.move(name, steps)).then(r => done({ms: r.ms, status: r.status}),
+                                               e => done({error: String(e)}));
 }
 
-// The explorer's signature(), as a string: what it shows, to tell whether a move changed it.
-function explorerSignature() {
-  return String(window.eme121Explorers[arguments[0]].signature());
-}
-
-// The slider element to press a key on: the first range input or ARIA slider inside the
-// explorer's root, looking through shadow roots (bokeh renders its widgets in them); scrolled
-// to and focused. Returns whether there is one.
-function focusSlider() {
-  const root = document.querySelector('.eme121-explorer[data-explorer="' + CSS.escape(arguments[0]) + '"]');
-  function find(node) {
-    const hit = node.querySelector('input[type="range"], [role="slider"]');
-    if (hit) return hit;
-    for (const el of node.querySelectorAll("*")) {
-      if (el.shadowRoot) { const h = find(el.shadowRoot); if (h) return h; }
-    }
-    return null;
-  }
-  const el = root && find(root);
-  if (!el) return false;
-  el.scrollIntoView({block: "center"});
-  el.focus();
-  return true;
+// A run of the page API: eme121.simulate(model arguments[0], values arguments[1], tEnd
+// arguments[2], {nSamples: arguments[3]}), its arrays as plain lists for selenium.
+function liveRun() {
+  const [id, values, tEnd, n] = arguments;
+  const model = (window.eme121Models || {})[id];
+  if (!model || !window.eme121 || !eme121.simulate) return {error: "no model module or no eme121.simulate for " + id};
+  const r = eme121.simulate(model, values, tEnd, {nSamples: n});
+  const list = (a) => a ? Array.from(a) : null;
+  const states = {};
+  for (const k of Object.keys(r.states || {})) states[k] = list(r.states[k]);
+  return {t: list(r.t), states, status: r.status, message: r.message, tStop: r.tStop, nfev: r.nfev};
 }

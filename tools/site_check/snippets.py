@@ -1,4 +1,4 @@
-"""The JavaScript the check runs in the page, by name: ``snippet("explorerReady")``.
+"""The JavaScript the check runs in the page, by name: ``snippet("liveReady")``.
 
 The snippets live in ``snippets.js`` beside this file, each the body of a named function (the
 file says its layout); :func:`snippet` returns a body as selenium's ``execute_script`` takes

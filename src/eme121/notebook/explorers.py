@@ -1,13 +1,12 @@
-"""A chapter's offline explorer, by model id: the grid of runs its chapter chose
-(``EXPLORERS`` in the chapter's ``explorer.py``), on the site as BokehJS plots
-(:mod:`eme121.web.explorer`)."""
+"""A chapter's live explorer, by model id: its chapter's choice (``EXPLORERS`` in the chapter's
+``explorer.py``), run in the reader's browser on the site (:mod:`eme121.web.live`)."""
 from __future__ import annotations
 
 from .. import chapters
 from ..model import registry
-from ..web.explorer import OfflineExplorer
+from ..web.live import LiveExplorer
 
 
-def offline_explorer(model_id: str) -> OfflineExplorer:
-    """The offline explorer of ``model_id`` (its chapter's spec)."""
-    return OfflineExplorer(registry.get(model_id), chapters.explorer(model_id))
+def live_explorer(model_id: str) -> LiveExplorer:
+    """The live explorer of ``model_id`` (its chapter's spec)."""
+    return LiveExplorer(registry.get(model_id), chapters.explorer(model_id))

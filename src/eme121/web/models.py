@@ -9,9 +9,10 @@ is also a CommonJS module (Node's test runner ``require`` s it)::
     require(".../lab1.js")        // in Node
 
 and holds :func:`table` (the parameters with their units, ranges and defaults, the initial-state
-map, ``outputNames`` (the order ``outputs`` writes), the checks, the limits, the input switches, the breakpoints' count, the units, the sample
-ranges) and the printed functions ``rhs``, ``jac``, ``outputs``, ``margins``, ``breakpoints``,
-``energy`` (absent without one) and ``geometry`` (the drawing's numbers, see
+map, ``outputNames`` (the order ``outputs`` writes), the checks, the limits, the input
+switches, the breakpoints' count, the units, the sample ranges, the drawing's layout) and the
+printed functions ``rhs``, ``jac``, ``outputs``, ``margins``, ``breakpoints``, ``energy``
+(absent without one) and ``geometry`` (the drawing's numbers, see
 :mod:`eme121.display.sketch`), each ``f(t, y, p, out)`` with ``y`` and ``p`` in the orders the
 table gives (and the module's comment repeats).
 

@@ -1,6 +1,7 @@
-"""The chapter's offline explorer: the parameters that matter here, a handful of values each, in
-the chapter's units (angles in degrees); see :mod:`eme121.web.explorer`."""
-from ...web.explorer import TIME, Slider, Spec, in_degrees, in_si
+"""The chapter's live explorer: the controls it features first (their span, start and unit: angles
+in degrees), the plots and the run length; every other parameter and initial condition gets a
+control too. See :mod:`eme121.web.live`."""
+from ...web.live import TIME, Slider, Spec, in_degrees, in_si
 
 EXPLORERS = {s.model_id: s for s in [
     Spec("hw_p3",

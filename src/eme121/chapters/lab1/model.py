@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from ...display.sketch import Disk, Sketch, Spring, cos, sin
 from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Example, Model, Param, StateLimit
