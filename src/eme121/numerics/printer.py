@@ -75,7 +75,35 @@ def _js_printer():
         def _print_Float(self, expr):
             return repr(float(expr))
 
+        # an integer power as numba computes it (repeated squaring: x*x, x*(x*x), ...), not
+        # Math.pow: its last bit differs from numba's, which lab 3's rigid crank amplifies to
+        # 1e-4 over a run (and Math.pow was 80 % of that model's right-hand side in Node)
+        def _print_Pow(self, expr):
+            base, exp = expr.args
+            if exp.is_Integer and exp != 0 and abs(int(exp)) <= MAX_SQUARING_POWER:
+                text = squaring(f"({self._print(base)})", abs(int(exp)))
+                return text if exp > 0 else f"1/{text}"
+            return super()._print_Pow(expr)
+
     return Printer()
+
+
+#: the largest integer power printed as products in JavaScript (every one in the models is <= 6)
+MAX_SQUARING_POWER = 16
+
+
+def squaring(x: str, n: int) -> str:
+    """``x ** n`` for an integer n >= 1 as numba's loop computes it (r = 1; while n: if n odd,
+    r *= a; n >>= 1; a *= a), so every product is done in the same order and rounds alike:
+    ``squaring("x", 3) == "(x*(x*x))"``; a leading ``1*`` is left out (it is exact)."""
+    result, a = None, x
+    while n:
+        if n & 1:
+            result = a if result is None else f"({result}*{a})"
+        n >>= 1
+        if n:
+            a = f"({a}*{a})"
+    return result
 
 
 def _template() -> str:
