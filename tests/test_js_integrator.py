@@ -23,19 +23,17 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
 import subprocess
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+import requires
 
 from eme121.errors import ParameterError, SimulationError
 
 ROOT = Path(__file__).resolve().parents[1]
-NODE = shutil.which("node")
-pytestmark = pytest.mark.skipif(NODE is None, reason="needs Node.js (node --test)")
 
 RTOL, ATOL = 1e-9, 1e-11  # Python's explicit defaults for DOP853
 NODE_TESTS = ("tests/js/dop853.test.js", "tests/js/run.test.js")
@@ -362,7 +360,7 @@ def test_node_agreement(js_dir, reference):
            "EME121_TABLEAU": str(js_dir / "eme121-dop853-tableau.js"),
            "EME121_REFERENCE": str(path), "EME121_REPORT": str(report)}
     # this test's two files (tests/js/ holds others, which need their own pytest's files)
-    done = subprocess.run([NODE, "--test", *NODE_TESTS], cwd=ROOT, env=env,
+    done = subprocess.run([requires.node(), "--test", *NODE_TESTS], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=900)
     assert done.returncode == 0, (f"node --test {' '.join(NODE_TESTS)} failed:\n"
                                   f"{done.stdout[-20000:]}\n{done.stderr[-5000:]}")

@@ -10,6 +10,7 @@ import subprocess
 
 import numpy as np
 import pytest
+import requires
 
 from eme121.model import registry
 from eme121.web import models as web_models
@@ -57,7 +58,7 @@ def test_every_generated_model_function_equals_pythons_under_node(modules, tmp_p
     rng = np.random.default_rng(18)
     points = {mid: _cases(registry.get(mid), rng) for mid in registry.ids()}
     (tmp_path / "points.json").write_text(json.dumps(points))
-    run = subprocess.run(["node", "--test", "tests/js/models.test.js"], capture_output=True, text=True,
+    run = subprocess.run([requires.node(), "--test", "tests/js/models.test.js"], capture_output=True, text=True,
                          env={"PATH": "/usr/bin:/bin:/usr/local/bin", "EME121_MODELS": str(modules),
                               "EME121_MODEL_POINTS": str(tmp_path / "points.json")}, timeout=300)
     assert run.returncode == 0, run.stdout[-4000:] + run.stderr[-2000:]

@@ -17,10 +17,11 @@ const REFERENCE = path.resolve(process.env.EME121_REFERENCE || path.join(BUILT, 
 const dop = require(path.join(ROOT, "src", "eme121", "sphinxext", "static", "eme121-dop853.js"));
 
 const missing = [TABLEAU, REFERENCE].filter((p) => !fs.existsSync(p));
-const skip = missing.length
-  ? "no " + missing.join(", ") + " (pytest tests/test_js_integrator.py writes them)" : false;
-const ref = skip ? null : JSON.parse(fs.readFileSync(REFERENCE, "utf8"));
-const tableau = skip ? null : require(TABLEAU);
+// what a run needs is written by tests/test_js_integrator.py: without it this file fails (a
+// skipped check is no evidence)
+if (missing.length) throw new Error("no " + missing.join(", ") + " (pytest tests/test_js_integrator.py writes them)");
+const ref = JSON.parse(fs.readFileSync(REFERENCE, "utf8"));
+const tableau = require(TABLEAU);
 
 // the ODEs of tests/test_js_integrator.py, the same operations in the same order
 const ODES = {
@@ -55,7 +56,7 @@ function relDiff(a, b, scale) {
   return d === 0 ? 0 : d / Math.max(Math.abs(b), scale, 1e-300);
 }
 
-test("the tableau reads back as scipy's doubles", { skip }, () => {
+test("the tableau reads back as scipy's doubles", () => {
   const coef = dop.coefficients(tableau);
   for (const [name, values] of Object.entries(ref.tableau)) {
     assert.strictEqual(coef[name].length, values.length, name);
@@ -64,13 +65,13 @@ test("the tableau reads back as scipy's doubles", { skip }, () => {
   assert.throws(() => dop.coefficients({}), /tableau/);
 });
 
-test("nextUp is numpy.nextafter(x, inf)", { skip }, () => {
+test("nextUp is numpy.nextafter(x, inf)", () => {
   ref.nextafter.x.forEach((x, i) => {
     assert.ok(Object.is(dop.nextUp(x), ref.nextafter.next[i]), `nextafter(${x})`);
   });
 });
 
-test("root8 is x^(+-1/8) correctly rounded (the engine's pow next to a midpoint)", { skip }, () => {
+test("root8 is x^(+-1/8) correctly rounded (the engine's pow next to a midpoint)", () => {
   const r = ref.root8;
   const check = (got, want, near, what) => {
     if (near) assert.ok(got === want || got === dop.nextUp(want) || got === -dop.nextUp(-want), what);
@@ -82,7 +83,7 @@ test("root8 is x^(+-1/8) correctly rounded (the engine's pow next to a midpoint)
   });
 });
 
-test("brentq is scipy's: the same root, iterations and calls", { skip }, () => {
+test("brentq is scipy's: the same root, iterations and calls", () => {
   assert.ok(ref.brentq.length > 50);
   for (const c of ref.brentq) {
     const f = (x) => {
@@ -101,7 +102,7 @@ test("brentq is scipy's: the same root, iterations and calls", { skip }, () => {
   assert.strictEqual(sign.flag, "sign error");
 });
 
-test("the loop takes Python's steps on the same ODE", { skip }, (t) => {
+test("the loop takes Python's steps on the same ODE", (t) => {
   const coef = dop.coefficients(tableau);
   for (const c of ref.odes) {
     const ode = ODES[c.ode];
@@ -159,7 +160,7 @@ test("the loop takes Python's steps on the same ODE", { skip }, (t) => {
   }
 });
 
-test("a run that reaches its end, crosses, or runs out of budget", { skip }, () => {
+test("a run that reaches its end, crosses, or runs out of budget", () => {
   const coef = dop.coefficients(tableau);
   const ode = ODES.vdp;
   const p = Float64Array.from([1.5, 0.3]);

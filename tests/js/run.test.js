@@ -25,10 +25,11 @@ const T_STOP_TOL = 1e-9;
 const eme121 = require(path.join(ROOT, "src", "eme121", "sphinxext", "static", "eme121-run.js"));
 
 const missing = [MODELS, TABLEAU, REFERENCE].filter((p) => !fs.existsSync(p));
-const skip = missing.length
-  ? "no " + missing.join(", ") + " (pytest tests/test_js_integrator.py writes them)" : false;
-const ref = skip ? null : JSON.parse(fs.readFileSync(REFERENCE, "utf8"));
-if (!skip) eme121.useTableau(require(TABLEAU));
+// what a run needs is written by tests/test_js_integrator.py: without it this file fails (a
+// skipped check is no evidence)
+if (missing.length) throw new Error("no " + missing.join(", ") + " (pytest tests/test_js_integrator.py writes them)");
+const ref = JSON.parse(fs.readFileSync(REFERENCE, "utf8"));
+eme121.useTableau(require(TABLEAU));
 
 function model(id) {
   if (!eme121.models[id]) eme121.models[id] = require(path.join(MODELS, id + ".js"));
@@ -97,7 +98,7 @@ for (const id of ref ? Object.keys(ref.runs) : []) {
   });
 }
 
-test("a value Python refuses is refused in Python's words", { skip }, () => {
+test("a value Python refuses is refused in Python's words", () => {
   assert.ok(ref.errors.length >= 8);
   for (const c of ref.errors) {
     const r = eme121.simulate(model(c.model), c.values, c.tEnd, {nSamples: 2});
@@ -129,7 +130,7 @@ test("a value Python refuses is refused in Python's words", { skip }, () => {
   assert.deepStrictEqual(Array.from(byState.states.r), Array.from(byName.states.r));
 });
 
-test("a run Python cannot finish fails at the time Python names", { skip }, () => {
+test("a run Python cannot finish fails at the time Python names", () => {
   assert.ok(ref.failures.length >= 1);
   for (const c of ref.failures) {
     const r = eme121.simulate(model(c.model), c.values, c.tEnd,
@@ -143,7 +144,7 @@ test("a run Python cannot finish fails at the time Python names", { skip }, () =
   }
 });
 
-test("the page API: run(), samples, tEval, segments and switches", { skip }, () => {
+test("the page API: run(), samples, tEval, segments and switches", () => {
   const lab1 = model("lab1");
   const r = eme121.run("lab1", {m: 2}, 1, 11);
   assert.strictEqual(r.status, "completed");
@@ -186,7 +187,7 @@ test("the page API: run(), samples, tEval, segments and switches", { skip }, () 
   assert.strictEqual(eme121.floatRepr(2), "2.0");
 });
 
-test("speed: lab 1's default 10 s run", { skip }, (t) => {
+test("speed: lab 1's default 10 s run", (t) => {
   const lab1 = model("lab1");
   const first = eme121.simulate(lab1, {}, 10, {nSamples: 2001});
   assert.strictEqual(first.status, "completed");

@@ -144,8 +144,8 @@ def figure(model_id: str):
 
 
 def explorer(model_id: str):
-    """The offline explorer's spec of ``model_id`` (its chapter's ``explorer.EXPLORERS``)."""
-    return _part_of(model_id, "explorer", "EXPLORERS", "offline explorer")
+    """The live explorer's spec of ``model_id`` (its chapter's ``explorer.EXPLORERS``)."""
+    return _part_of(model_id, "explorer", "EXPLORERS", "live explorer")
 
 
 def _part_of(model_id, kind, table, what):

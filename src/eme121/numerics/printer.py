@@ -176,8 +176,8 @@ def function(name: str, exprs, backend: Backend, unpack: list[str], *, vectorize
 
 
 def _js_function(name, replacements, reduced, unpack, *, single=False) -> str:
-    """``function name(t, y, p, out) {...}``: the same names and order as the Python text; a
-    ``single`` value is returned instead of written."""
+    """A JavaScript function ``name`` of (t, y, p, out): the same names and order as the
+    Python text; a ``single`` value is returned instead of written."""
     printer = _js_printer()
     lines = [f"function {name}(t, y, p, out) {{"]
     lines += [f"  const {line.replace(' = ', ' = ', 1)};" for line in unpack]

@@ -1,7 +1,8 @@
 """Sphinx extensions of the book, one module per concern, listed in ``_config.yml``
 (``sphinx.extra_extensions``): ``latex`` (the PDF: tables and long equations), ``site`` (the
 self-contained static site, and the rerun viewers' script on the pages with a viewer),
-``explorer`` (the offline explorers: BokehJS, their script and style on the pages with one),
+``live`` (the live explorers: the model modules, the integrator, uPlot and the UI on the pages
+with one), ``errata`` (the errata chapters written at build time),
 ``course`` (the course page, version, build date and links).
 
 The pages' JavaScript and CSS are files in ``static/`` (``eme121-*.js``, ``eme121-*.css``),

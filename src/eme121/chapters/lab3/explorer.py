@@ -11,4 +11,9 @@ EXPLORERS = {s.model_id: s for s in [
          ((TIME, in_si("rpm", "speed", "rpm")), (TIME, in_si("delta", "δ", "m")),
           (TIME, in_si("F_piston", "F_piston", "N")), (TIME, in_si("a_g", "a_g", "m/s^2"))), 1.0,
          n_points=301),
+    # the rigid rod (no spring): the crank's speed and the piston's force alone
+    Spec("lab3_rigid",
+         (Slider("tau0", (3, 7, 12), "N m", default=7, label="τ0", tex=r"\tau_0"),),
+         ((TIME, in_si("rpm", "speed", "rpm")), (TIME, in_si("F_piston", "F_piston", "N")),
+          (TIME, in_si("a_g", "a_g", "g"))), 1.0, n_points=301),
 ]}
