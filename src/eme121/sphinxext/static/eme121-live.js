@@ -197,6 +197,8 @@
     if (parent) parent.appendChild(e);
     return e;
   }
+  // a mechanism whose path spans more than FOLLOW times its own size is followed by the view
+  const FOLLOW = 5;
   const COLORS = ["#1f5fa8", "#c0392b", "#2e8b57", "#8e44ad"], DASHES = [[], [6, 4], [2, 3], [8, 3, 2, 3]];
   const sweepColor = (j, n) => `hsl(${Math.round(265 - 215 * (n > 1 ? j / (n - 1) : 0))}, 60%, 45%)`;
   const later = (f) => (root.requestAnimationFrame ? requestAnimationFrame(f) : setTimeout(f, 16));
@@ -319,15 +321,24 @@
     const scrub = el("input", null, bar, {type: "range", min: 0, max: 400, step: 1, value: 0, "aria-label": "animation time"});
     const clock = el("span", "eme121-live-clock", bar), caption = el("figcaption", null, anim);
     let frames = [], bounds = null, tau = 0, tMax = 0, nMax = 1, playing = false, lastTick = null;
+    let centres = [], follow = 0;  // followed view: each frame's centre, the window's size (0: fixed)
     playBtn.addEventListener("click", () => (playing ? pause() : play()));
     scrub.addEventListener("input", () => { pause(); seek(+scrub.value); });
 
     function buildFrames() {
       const lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+      // each frame's own box too: a mechanism that travels far (lab 4's car, hundreds of feet)
+      // is followed by the view, else it would be a dot in the box of its whole path
+      let flo = [Infinity, Infinity], fhi = [-Infinity, -Infinity];
       const grow = (q, e) => {
         if (!isFinite(q[0] + q[1])) return;
-        for (let c = 0; c < 2; c++) { lo[c] = min(lo[c], q[c] - e); hi[c] = max(hi[c], q[c] + e); }
+        for (let c = 0; c < 2; c++) {
+          lo[c] = min(lo[c], q[c] - e); hi[c] = max(hi[c], q[c] + e);
+          flo[c] = min(flo[c], q[c] - e); fhi[c] = max(fhi[c], q[c] + e);
+        }
       };
+      centres = [];
+      let frameSize = 0;
       frames = models.map((m, k) => {
         const r = drawn[m.id], sk = m.sketch;
         if (!sk || !m.geometry) return null;
@@ -345,19 +356,32 @@
             else if (pr.kind === "spring") { grow(point(sk, data, o, pr.a), 0); grow(point(sk, data, o, pr.b), 0); }
             else pr.points.forEach((ix) => grow(point(sk, data, o, ix), 0));
           });
+          if (k === 0) {
+            centres.push([(flo[0] + fhi[0]) / 2, (flo[1] + fhi[1]) / 2]);
+            frameSize = max(frameSize, fhi[0] - flo[0], fhi[1] - flo[1]);
+          }
+          flo = [Infinity, Infinity]; fhi = [-Infinity, -Infinity];
         }
         return {sk, data, N, alpha: k ? 0.45 : 1};
       });
       const pad = 0.08 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-9), none = frames.every((f) => !f);
       bounds = isFinite(pad) ? [lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad] : null;
+      const travel = max(hi[0] - lo[0], hi[1] - lo[1]);
+      follow = isFinite(frameSize) && frameSize > 0 && travel > FOLLOW * frameSize ? 1.6 * frameSize : 0;
       canvas.hidden = none;
-      caption.textContent = none ? "No drawing for this model yet: the plots show the run." : models.length < 2 ? "" :
+      caption.textContent = none ? "No drawing for this model yet: the plots show the run." :
+        follow ? "The view follows the mechanism (its path is far larger than itself)." : models.length < 2 ? "" :
         models.map((m, k) => (frames[k] ? m.title + (k ? " (faint)" : "") : "")).filter(Boolean).join("; ");
     }
     function drawFrame() {
       const f0 = !canvas.hidden && bounds && fit(canvas);
       if (!f0) return;
-      const {ctx, w, h} = f0, b = bounds, s = min(w / (b[2] - b[0]), h / (b[3] - b[1]));
+      let b = bounds;
+      if (follow) {  // the view follows the mechanism: a window around the frame shown
+        const c = centres[min(centres.length - 1, indexAt(drawn[models[0].id]))] || [0, 0];
+        b = [c[0] - follow / 2, c[1] - follow / 2, c[0] + follow / 2, c[1] + follow / 2];
+      }
+      const {ctx, w, h} = f0, s = min(w / (b[2] - b[0]), h / (b[3] - b[1]));
       const ox = (w - (b[2] - b[0]) * s) / 2, oy = (h - (b[3] - b[1]) * s) / 2;
       const X = (x) => ox + (x - b[0]) * s, Y = (y) => oy + (b[3] - y) * s;
       ctx.lineJoin = ctx.lineCap = "round";
