@@ -139,3 +139,23 @@ def test_the_built_page_runs_the_models_in_the_browser_as_python_does(tmp_path, 
     assert "live explorers ok: 1/1" in text, text[-3000:]
     assert re.search(r"agreement with the Python compiled path: 4/4 runs \(1 models\)", text), text[-3000:]
     assert code == 0, text[-3000:]
+
+
+def test_the_built_page_runs_from_a_file_url(tmp_path):
+    """No server: the page opened from file:// loads its classic scripts and runs the model."""
+    requires.browser()
+    out = site_with_explorer(tmp_path, ["lab1"])
+    if "site_check" not in sys.modules:
+        sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+    browser = importlib.import_module("site_check.browser")
+    driver = browser.browser()
+    try:
+        driver.get((out / "book" / "04-labs" / "lab.html").as_uri())
+        ready = "return !!(window.eme121Live && eme121Live.lab1 && eme121Live.lab1.ready())"
+        assert browser.wait_for(lambda: driver.execute_script(ready), 60), "no run drawn from file://"
+        status = driver.execute_script("return eme121Live.lab1.status()")
+        result = driver.execute_script("const r = eme121Live.lab1.result().lab1; "
+                                       "return [r.status, r.t.length, r.t[r.t.length - 1]]")
+    finally:
+        driver.quit()
+    assert status.startswith("completed: 10 s in ") and result == ["completed", 401, 10.0]
