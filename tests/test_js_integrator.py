@@ -258,7 +258,11 @@ def _error_cases() -> list:
     asked = [("lab1", {"m": -1}), ("lab1", {"f": 20000}), ("lab1", {"theta0": 4.5}),
              ("lab1", {"g": -9.8}), ("lab1", {"foo": 1}), ("lab1", {"r0": 0.0005}),
              ("hw_p1", {"x0": -0.9}), ("hw_p1", {"theta_dot0": 10.0}), ("lab2", {"y0": 10.0}),
-             ("lab3", {"zeta": -0.5})]
+             ("lab3", {"zeta": -0.5}),
+             # the parameter rules, one per model that has them (each in range on its own)
+             ("lab3", {"L": 0.05}), ("lab3_rigid", {"L": 0.05}), ("hw_7_2e", {"I_3": 0.5}),
+             ("hw_p5", {"a": 0.05}), ("hw_p3", {"k_p": 0.01}), ("lab2", {"a": 0.9}),
+             ("hw_p2", {"a": 0.7}), ("lab5_slip", {"alpha_max": 1.5707963267948966})]
     cases = []
     for model_id, values in asked:
         model = registry.get(model_id)
@@ -268,6 +272,8 @@ def _error_cases() -> list:
                      engine="compiled", on_limit="stop", n_points=2)
         except ParameterError as e:
             cases.append({"model": model_id, "values": values, "tEnd": 1.0, "message": str(e)})
+        else:
+            raise AssertionError(f"{model_id} {values}: Python ran it, the case is not invalid")
     return cases
 
 

@@ -43,6 +43,7 @@ def _cases(model, rng):
             case["energy"] = _finite(n.energy(y, p))[0]
         if n.geometry is not None:
             case["geometry"] = _finite(n.geometry(t, y, p))
+        case["rules"] = _finite(n.rule_margins(p)) if n.rules else []
         cases.append(case)
     return cases
 

@@ -210,8 +210,8 @@ def test_the_errata_are_these():
     ({"I_1": 0.05, "I_2": 0.50, "I_3": 0.13}, "I_2"),
 ])
 def test_triangle_inequality_rejected(params, name):
-    with pytest.raises(ParameterError, match=rf"{name} \(principal moment of inertia\) must be in "
-                                             r"\(0, I_\d \+ I_\d\] = .*triangle inequality"):
+    with pytest.raises(ParameterError, match=rf"the parameters must satisfy {name} <= \(I_\d \+ I_\d\)"
+                                             r"\*\(1 \+ 1e-12\) \(the triangle inequality"):
         MODEL.validate(params)
     with pytest.raises(ParameterError, match=name):
         simulate(MODEL, 1.0, params=params)

@@ -153,7 +153,7 @@ def test_the_cart_lifts_off_where_n_reaches_zero():
 def test_centre_of_mass_must_lie_on_the_bar():
     with pytest.raises(ParameterError) as err:
         MODEL.validate({"a": 0.7})  # l = 0.6
-    assert "a (" in str(err.value) and "(0, 0.6] m" in str(err.value)
+    assert "must satisfy a <= l" in str(err.value) and "got a = 0.7, l = 0.6" in str(err.value)
     assert MODEL.validate({"a": 0.6})["a"] == 0.6  # at the tip: allowed
 
 

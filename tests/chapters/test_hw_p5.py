@@ -194,7 +194,7 @@ def test_slip_example_stops_where_friction_reaches_mu_n():
 
 @pytest.mark.parametrize("name,value,text", [
     # a body within radius R has at most a thin tube's m R^2; the cylinder must fit on the deck
-    ("I_g", 0.03, "(0, m R^2]"), ("a", 0.1, "(R, inf)"),
+    ("I_g", 0.03, "must satisfy I_g <= m*R**2"), ("a", 0.1, "must satisfy a > R"),
 ])
 def test_the_cylinder_within_its_radius_and_on_the_deck(name, value, text):
     with pytest.raises(ParameterError) as err:

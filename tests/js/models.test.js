@@ -33,6 +33,7 @@ for (const [id, cases] of Object.entries(points)) {
       close(run(model.outputs, model.outputNames.length), c.outputs, `${id} case ${k} outputs`);
       close(run(model.margins, model.checks.length), c.margins, `${id} case ${k} margins`);
       close(run(model.breakpoints, model.nBreakpoints), c.breakpoints, `${id} case ${k} breakpoints`);
+      close(run(model.paramRulesMargins, model.paramRules.length), c.rules, `${id} case ${k} parameter rules`);
       if (model.hasEnergy) close([model.energy(c.t, c.y, c.p)], [c.energy], `${id} case ${k} energy`);
       assert.ok(model.sketch && model.geometry, `${id}: no drawing`);
       close(run(model.geometry, model.sketch.size), c.geometry, `${id} case ${k} geometry`);

@@ -56,6 +56,19 @@ def margin(inequality: str, namespace: dict, what: str):
     return out
 
 
+def rules(model, params) -> tuple:
+    """Each :class:`~eme121.model.declarations.ParamRule` as the form keeps it: (holds, why,
+    strict, margin in the parameters), the margin positive (non-negative, unless ``strict``)
+    where the rule holds."""
+    names = {str(s): s for s in params}
+    out = []
+    for rule in model.param_rules:
+        rel = sp.sympify(rule.holds, locals=names)
+        strict = isinstance(rel, (sp.StrictGreaterThan, sp.StrictLessThan))
+        out.append((rule.holds, rule.why, strict, margin(rule.holds, names, f"{model.id} rule {rule.holds!r}")))
+    return tuple(out)
+
+
 def breakpoints(model, params) -> tuple:
     """Each declared breakpoint (a time, text in the parameters) as an expression."""
     names = {str(s): s for s in params}

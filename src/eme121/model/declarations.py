@@ -106,6 +106,18 @@ class StateLimit:
 
 
 @dataclass(frozen=True)
+class ParamRule:
+    """An inequality the parameters must satisfy together (each one's own range is its
+    :class:`Param`'s), e.g. ``"L > R"``: the rod must reach the cylinder axis. ``holds`` is in
+    sympy syntax over the parameter names, ``why`` says what breaks otherwise. A parameter set
+    that breaks it is a :class:`ParameterError` naming it (``Model.validate``), in Python and,
+    printed as a margin with the rest of the numerics, in the site's runs."""
+
+    holds: str
+    why: str
+
+
+@dataclass(frozen=True)
 class Condition:
     """An inequality the model's equations need, e.g. ``"N >= 0"`` or ``"Abs(F_f) <= mu*N"``,
     written in sympy syntax over the model's outputs, states, parameters and ``t``.

@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
@@ -24,7 +25,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..lazymodule import sympy as sp
-from .declarations import SHOWN_AS, Condition, Derivation, InputSwitch, Param, StateLimit
+from .declarations import SHOWN_AS, Condition, Derivation, InputSwitch, Param, ParamRule, StateLimit
 
 
 class Model:
@@ -48,7 +49,7 @@ class Model:
         geometry: Callable | None = None,
         display: dict | None = None,
         limits: tuple[StateLimit, ...] = (),
-        param_check: Callable[[dict], None] | None = None,
+        param_rules: tuple[ParamRule, ...] = (),
         conditions: tuple[Condition, ...] = (),
         breakpoints: tuple[str, ...] = (),
         switches: tuple[InputSwitch, ...] = (),
@@ -73,7 +74,7 @@ class Model:
         # the output equal to dE/dt (the power of the prescribed inputs, less any dissipation);
         # None: the energy is conserved
         self.power = power
-        self._param_check = param_check
+        self.param_rules = tuple(param_rules)
         self._bound: dict = {}
 
     def __repr__(self):
@@ -188,9 +189,19 @@ class Model:
                 )
             merged[name] = value
         checked = {name: self.param_info[name].check(v) for name, v in merged.items()}
-        if self._param_check is not None:
-            self._param_check(checked)
+        if self.param_rules:
+            self._check_rules(checked)
         return checked
+
+    def _check_rules(self, checked: dict) -> None:
+        """Every :class:`ParamRule` on the checked values (its printed margin: no sympy)."""
+        n = self._numerics
+        p = np.array(list(checked.values()), float)
+        for (holds, why, strict), value in zip(n.rules, n.rule_margins(p)):
+            if not (value > 0 if strict else value >= 0):  # NaN breaks it too
+                used = [k for k in checked if re.search(rf"\b{re.escape(k)}\b", holds)]
+                got = ", ".join(f"{k} = {checked[k]:g}" for k in used)
+                raise ParameterError(f"{self.id}: the parameters must satisfy {holds} ({why}); got {got}")
 
     def param_vector(self, params=None) -> np.ndarray:
         return self.bind(params).p
@@ -254,7 +265,7 @@ class Model:
 
         declared = repr((self.id, tuple(self.param_info), tuple(self.initial_info), self.limits,
                          tuple((c.name, c.holds) for c in self.conditions), self.breakpoints,
-                         tuple((w.name, w.when) for w in self.switches)))
+                         tuple((w.name, w.when) for w in self.switches), self.param_rules))
         text = f"{cache.derivation_key()}\n{declared}"
         return f"{self.id}-{hashlib.sha256(text.encode()).hexdigest()[:20]}"
 
@@ -286,7 +297,7 @@ class Model:
         return dataclasses.replace(
             derived, checks=checks.checks(self, s, p, out), breakpoints=checks.breakpoints(self, p),
             units=checks.units(self, s, p, out, derived.energy), geometry=tuple(geometry),
-            drawing=drawing)
+            drawing=drawing, rules=checks.rules(self, p))
 
     @cached_property
     def _numerics(self):

@@ -44,6 +44,8 @@ class Numerics:
     units: dict = field(default_factory=dict)
     geometry: Callable | None = None  # f(t, y, p) -> (size,): the drawing's numbers
     drawing: dict | None = None  # their layout (eme121.display.sketch)
+    rules: tuple = ()  # (holds, why, strict) of each parameter rule
+    rule_margins: Callable | None = None  # f(p) -> (r,): each rule's margin
 
     @classmethod
     def of(cls, module) -> Numerics:
@@ -59,7 +61,8 @@ class Numerics:
                    jac=module.jac, margins=module.margins,
                    breakpoints=lambda p: breakpoints(0.0, (), p), energy=energy,
                    units=dict(module.UNITS), geometry=getattr(module, "geometry", None),
-                   drawing=module.DRAWING)
+                   drawing=module.DRAWING, rules=tuple(module.RULES),
+                   rule_margins=lambda p: module.param_rules(0.0, (), p))
 
     def margin(self, i: int) -> Callable:
         """The margin of check ``i`` alone, a float: ``f(t, y, p)``."""

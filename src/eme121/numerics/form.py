@@ -7,7 +7,8 @@ one :class:`Check` per terminal check the integrator watches (each state limit's
 bound, each condition, each input switch, in that order: the one order every engine uses), the
 breakpoint times and the SI units worked out for states, outputs and energy; and the drawing
 (``geometry``: every number of the mechanism's drawing as an expression, ``drawing``: the
-layout that says what each is; :mod:`eme121.display.sketch`).
+layout that says what each is; :mod:`eme121.display.sketch`), and the parameter rules (each an
+inequality among the parameters, as a margin).
 """
 from __future__ import annotations
 
@@ -69,6 +70,7 @@ class NumericForm:
     units: dict = field(default_factory=dict)
     geometry: tuple = ()
     drawing: dict | None = None
+    rules: tuple = ()  # (holds, why, strict, margin in the parameters): the parameter rules
 
     def to_json(self) -> dict:
         def text(e):
@@ -80,7 +82,8 @@ class NumericForm:
                 "outputs": {n: text(e) for n, e in self.outputs.items()},
                 "checks": [[c.kind, c.name, text(c.margin), c.direction, c.side] for c in self.checks],
                 "breakpoints": [text(e) for e in self.breakpoints], "units": dict(self.units),
-                "geometry": [text(e) for e in self.geometry], "drawing": self.drawing}
+                "geometry": [text(e) for e in self.geometry], "drawing": self.drawing,
+                "rules": [[h, w, strict, text(m)] for h, w, strict, m in self.rules]}
 
     @classmethod
     def from_json(cls, data: dict) -> NumericForm:
@@ -91,7 +94,8 @@ class NumericForm:
                    {n: read(e) for n, e in data["outputs"].items()},
                    tuple(Check(k, n, read(m), float(d), side) for k, n, m, d, side in data.get("checks", ())),
                    tuple(read(e) for e in data.get("breakpoints", ())), dict(data.get("units", {})),
-                   tuple(read(e) for e in data.get("geometry", ())), data.get("drawing"))
+                   tuple(read(e) for e in data.get("geometry", ())), data.get("drawing"),
+                   tuple((h, w, bool(strict), read(m)) for h, w, strict, m in data.get("rules", ())))
 
     def digest(self) -> str:
         """A hash of everything the generated code is printed from."""

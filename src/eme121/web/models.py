@@ -11,8 +11,9 @@ is also a CommonJS module (Node's test runner ``require`` s it)::
 (the wrapper is :mod:`eme121.web.generated`'s template)
 and holds :func:`table` (the parameters with their units, ranges and defaults, the initial-state
 map, ``outputNames`` (the order ``outputs`` writes), the checks, the limits, the input
-switches, the breakpoints' count, the units, the sample ranges, the drawing's layout) and the
-printed functions ``rhs``, ``jac``, ``outputs``, ``margins``, ``breakpoints``, ``energy``
+switches, the parameter rules, the breakpoints' count, the units, the sample ranges, the
+drawing's layout) and the printed functions ``rhs``, ``jac``, ``outputs``, ``margins``,
+``breakpoints``, ``paramRulesMargins``, ``energy``
 (absent without one) and ``geometry`` (the drawing's numbers, see
 :mod:`eme121.display.sketch`), each ``f(t, y, p, out)`` with ``y`` and ``p`` in the orders the
 table gives (and the module's comment repeats).
@@ -65,6 +66,7 @@ def table(model) -> dict:
                     "guard": lim.guard, "why": lim.why} for lim in model.limits],
         "conditions": [{"name": c.name, "holds": c.holds, "why": c.why} for c in model.conditions],
         "switches": switches,
+        "paramRules": [{"holds": h, "why": w, "strict": strict} for h, w, strict, _ in form.rules],
         "nBreakpoints": len(form.breakpoints),
         "units": {n: model.si_unit(n) for n in ["t", "energy", *names]},
         "sampleRanges": {k: [float(lo), float(hi)] for k, (lo, hi) in model.sample_ranges.items()},
@@ -85,7 +87,7 @@ def module_text(model) -> str:
     body = printer.module_text(model.numeric_form, "javascript", title=model.id)
     from .generated import module
 
-    functions = ["rhs", "jac", "outputs", "margins", "breakpoints"]
+    functions = ["rhs", "jac", "outputs", "margins", "breakpoints", "paramRulesMargins"]
     if model.numeric_form.energy is not None:
         functions.append("energy")
     if model.numeric_form.geometry:

@@ -51,7 +51,7 @@ from ...display.sketch import Path, Sketch, maximum, sqrt
 from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
-from ...model import Derivation, Display, Model, Param
+from ...model import Derivation, Display, Model, Param, ParamRule
 from ...symbolic.mechanics import (
     Agreement,
     EquationsOfMotion,
@@ -370,19 +370,14 @@ def draw(t, y, p):
     return shapes
 
 
-def check_triangle(params):
-    """Principal moments of a rigid body obey the triangle inequality: each is at most the sum
-    of the other two (I_3 <= I_1 + I_2: sum of x^2 + y^2 dm <= sum of (y^2 + z^2) + (x^2 + z^2)
-    dm); equality is a flat lamina."""
-    I = {n: params[n] for n in ("I_1", "I_2", "I_3")}
-    for name, value in I.items():
-        others = [o for o in I if o != name]
-        bound = I[others[0]] + I[others[1]]
-        if value > bound * (1 + 1e-12):
-            raise ParameterError(
-                f"{name} (principal moment of inertia) must be in (0, {others[0]} + {others[1]}"
-                f"] = (0, {bound:g}] kg m^2 for a rigid body (triangle inequality on the "
-                f"principal moments), got {value:g}")
+#: principal moments of a rigid body obey the triangle inequality: each is at most the sum of
+#: the other two (I_3 <= I_1 + I_2: the sum of x^2 + y^2 dm is at most that of (y^2 + z^2) +
+#: (x^2 + z^2) dm); equality is a flat lamina (a relative 1e-12 allowed for its round-off)
+PARAM_RULES = tuple(
+    ParamRule(f"{a} <= ({b} + {c})*(1 + 1e-12)",
+              f"the triangle inequality on the principal moments of inertia: {a} <= {b} + {c} "
+              f"for a rigid body")
+    for a, b, c in (("I_1", "I_2", "I_3"), ("I_2", "I_1", "I_3"), ("I_3", "I_1", "I_2")))
 
 
 _E0 = spin_initial(1)
@@ -406,7 +401,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw, dim=3),  # seen in the animation's oblique_view()
-    param_check=check_triangle,
+    param_rules=PARAM_RULES,
     sample_ranges=RANGES,
     display={
         "p": Display("body rate p (axis 1)", 1.0, "rad/s"),

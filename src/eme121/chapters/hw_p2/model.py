@@ -51,10 +51,9 @@ from __future__ import annotations
 import math
 
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
-from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule
 from ...symbolic.inputs import HALF_SINE
 from ...symbolic.mechanics import (
     EquationsOfMotion,
@@ -213,12 +212,9 @@ def derive() -> Derivation:
     )
 
 
-def check_params(p):
-    if p["a"] > p["l"]:
-        raise ParameterError(
-            f"a (distance from the pin to the bar's centre of mass) must be in (0, l] = "
-            f"(0, {p['l']:g}] m: the centre of mass lies on the bar of length l; "
-            f"got a = {p['a']:g}")
+PARAM_RULES = (
+    ParamRule("a <= l", "the bar's centre of mass lies on the bar of length l"),
+)
 
 
 # --- small oscillations about the hanging bar, in closed form ------------------------------------
@@ -303,7 +299,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw),
-    param_check=check_params,
+    param_rules=PARAM_RULES,
     sample_ranges=RANGES,
     power="power",
     breakpoints=(FORCING.breakpoint,),  # the push ends there (the slope of F jumps)

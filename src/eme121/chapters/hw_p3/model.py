@@ -40,7 +40,7 @@ import math
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule, StateLimit
 from ...symbolic.inputs import BURST
 from ...symbolic.mechanics import (
     EquationsOfMotion,
@@ -217,13 +217,10 @@ def draw(t, y, p):
     ]
 
 
-def _check(p):
-    from ...errors import ParameterError
-    if p["g"] > 0 and p["m"] * p["g"] / p["k_p"] > 50.0 * p["l0"]:
-        raise ParameterError(
-            f"k_p (pendulum spring stiffness) must exceed m g / (50 l0) = "
-            f"{p['m'] * p['g'] / (50.0 * p['l0']):g} N/m: the mass would hang more than 50 "
-            f"natural lengths below the pivot, got k_p = {p['k_p']:g}")
+PARAM_RULES = (
+    ParamRule("m*g/k_p <= 50*l0", "k_p must exceed m g / (50 l0): the mass would hang more than "
+                                  "50 natural lengths below the pivot"),
+)
 
 
 MODEL = Model(
@@ -256,7 +253,7 @@ MODEL = Model(
     geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
-    param_check=_check,
+    param_rules=PARAM_RULES,
     breakpoints=(FORCING.breakpoint,),  # the end of the burst: F jumps to zero there
     conditions=(
         Condition("cart lifts off", "N >= 0",

@@ -52,10 +52,9 @@ from __future__ import annotations
 import math
 
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, maximum, sin
-from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule
 from ...symbolic.inputs import SINE_SQUARED
 from ...symbolic.mechanics import (
     EquationsOfMotion,
@@ -288,16 +287,11 @@ def draw(t, y, p):
     ]
 
 
-def _check(p):
-    if p["I_g"] > p["m"] * p["R"] ** 2:
-        raise ParameterError(
-            f"I_g (centroidal moment of inertia of the cylinder) must be in (0, m R^2] = "
-            f"(0, {p['m'] * p['R'] ** 2:g}] kg m^2 for a body within radius R = {p['R']:g} m "
-            f"(a thin-walled tube has m R^2), got {p['I_g']:g}")
-    if p["a"] <= p["R"]:
-        raise ParameterError(
-            f"a (distance from the cylinder's rest position to the post) must be in (R, inf) = "
-            f"({p['R']:g}, inf) m so the cylinder fits on the deck, got {p['a']:g}")
+PARAM_RULES = (
+    ParamRule("I_g <= m*R**2", "the centroidal moment of inertia of a body within radius R is at "
+                               "most m R^2 (a thin-walled tube)"),
+    ParamRule("a > R", "the cylinder must fit on the deck between its rest position and the post"),
+)
 
 
 MODEL = Model(
@@ -329,7 +323,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw),
-    param_check=_check,
+    param_rules=PARAM_RULES,
     sample_ranges=RANGES,
     power="power",
     breakpoints=(FORCING.breakpoint,),  # the push ends: F'' jumps there

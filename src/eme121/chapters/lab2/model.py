@@ -45,10 +45,9 @@ import math
 import numpy as np
 
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, maximum, sin, sqrt
-from ...errors import ParameterError
 from ...lazymodule import mechanics as me
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule
 from ...symbolic.mechanics import (
     EquationsOfMotion,
     agreement,
@@ -244,11 +243,10 @@ def draw(t, y, p):
     ]
 
 
-def _check(p):
-    if not p["a"] < p["R_d"]:
-        raise ParameterError(f"R_d (disk radius) must be larger than the slot's offset a = "
-                             f"{p['a']:g} m (the slot must cross the disk), "
-                             f"got R_d = {p['R_d']:g} m")
+PARAM_RULES = (
+    ParamRule("a < R_d", "the slot must cross the disk: its offset a is less than the disk's "
+                         "radius"),
+)
 
 
 OMEGA_N = 2 * math.pi * 1.0  # rad/s at the default f_n = 1 Hz
@@ -282,7 +280,7 @@ MODEL = Model(
     geometry=Sketch(draw),
     sample_ranges=RANGES,
     power="power",
-    param_check=_check,
+    param_rules=PARAM_RULES,
     conditions=(
         Condition("falls off", "a**2 + y**2 <= R_d**2",
                   "the slot ends at the disk's rim: where the mass's distance from the axis "

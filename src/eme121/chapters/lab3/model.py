@@ -35,9 +35,9 @@ from functools import cached_property
 import numpy as np
 
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, sin, sqrt
-from ...errors import ParameterError, SimulationError
+from ...errors import SimulationError
 from ...lazymodule import sympy as sp
-from ...model import Derivation, Display, InputSwitch, Model, Param
+from ...model import Derivation, Display, InputSwitch, Model, Param, ParamRule
 from ...symbolic.mechanics import (
     EquationsOfMotion,
     agreement,
@@ -78,13 +78,10 @@ def crank_kinematics(R, L, theta):
     return f, fp
 
 
-def check_params(p):
-    """Cross-parameter checks: the rod must be longer than the crank."""
-    if not p["L"] > p["R"]:
-        raise ParameterError(
-            f"L (connecting-rod length) must exceed R (crank radius) = {p['R']:g} m, got "
-            f"L = {p['L']:g} m: with L <= R the rod cannot reach the cylinder axis at every "
-            f"crank angle (sqrt(L^2 - R^2 cos^2 theta) is not real)")
+PARAM_RULES = (
+    ParamRule("L > R", "with L <= R the rod cannot reach the cylinder axis at every crank angle "
+                       "(sqrt(L^2 - R^2 cos^2 theta) is not real)"),
+)
 
 
 def time_to_cut(result, name="torque cut"):
@@ -315,7 +312,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw),
-    param_check=check_params,
+    param_rules=PARAM_RULES,
     switches=(TORQUE_CUT,),
     sample_ranges=RANGES,
     power="power",

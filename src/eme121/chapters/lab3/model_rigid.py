@@ -15,12 +15,12 @@ from ...lazymodule import sympy as sp
 from ...model import Derivation, Display, Model, Param
 from ...symbolic.mechanics import agreement, euler, first_order, lagrange, plain_symbols, to_plain
 from .model import (
+    PARAM_RULES,
     RPM,
     THETA0,
     TORQUE_CUT,
     G,
     RootEquations,
-    check_params,
     crank_kinematics,
     crank_params,
     drive_params,
@@ -120,7 +120,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw),
-    param_check=check_params,
+    param_rules=PARAM_RULES,
     switches=(TORQUE_CUT,),
     sample_ranges=RANGES,
     power="power",

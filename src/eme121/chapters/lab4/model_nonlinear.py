@@ -48,7 +48,7 @@ from functools import lru_cache
 from ...display.sketch import Path, Sketch, hypot, maximum, rotate, sin
 from ...errors import ParameterError
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule
 from ...symbolic.mechanics import (
     Agreement,
     EquationsOfMotion,
@@ -338,11 +338,10 @@ def speed_from_multiplier(p, multiplier) -> float:
     return multiplier * u_critical(p)
 
 
-def param_check(p):
+PARAM_RULES = (
     # a, b > 0 follow from L > 0 and a/b > 0: the axles are inside the wheelbase
-    if not p["L"] / (1 + p["ab"]) < p["L"]:
-        raise ParameterError("ab (a/b) must be in (0, inf): b = L/(1 + a/b) must lie inside the "
-                             "wheelbase L")
+    ParamRule("L/(1 + ab) < L", "b = L/(1 + a/b) must lie inside the wheelbase L"),
+)
 
 
 def draw(t, y, p):
@@ -437,7 +436,7 @@ MODEL = Model(
     derive=derive,
     geometry=Sketch(draw),
     display=DISPLAY,
-    param_check=param_check,
+    param_rules=PARAM_RULES,
     conditions=CONDITIONS,
     sample_ranges=RANGES,
     power="power",

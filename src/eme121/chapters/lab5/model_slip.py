@@ -43,9 +43,8 @@ import math
 import numpy as np
 
 from ...display.sketch import Disk, Path, Sketch, Spring, cos, rotate, sin
-from ...errors import ParameterError
 from ...lazymodule import sympy as sp
-from ...model import Condition, Derivation, Display, Example, Model, Param, StateLimit
+from ...model import Condition, Derivation, Display, Example, Model, Param, ParamRule, StateLimit
 from ...symbolic.mechanics import (
     EquationsOfMotion,
     FirstOrder,
@@ -247,10 +246,10 @@ def draw(t, y, p):
     return draw_trailer(y[2], y[3], p)
 
 
-def check_params(p):
-    if p["alpha_max"] >= math.pi / 2:
-        raise ParameterError(f"alpha_max (the largest slip angle of the linear tire law) must be "
-                             f"below pi/2 rad, got {p['alpha_max']!r}")
+PARAM_RULES = (
+    ParamRule("alpha_max < pi/2", "the largest slip angle of the linear tire law must be below "
+                                  "pi/2 rad"),
+)
 
 
 def handout_params():
@@ -289,7 +288,7 @@ MODEL = Model(
     ],
     derive=derive,
     geometry=Sketch(draw),
-    param_check=check_params,
+    param_rules=PARAM_RULES,
     sample_ranges=RANGES,
     power="power",
     display={

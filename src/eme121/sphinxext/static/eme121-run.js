@@ -32,8 +32,8 @@
 //     eme121Dop853Tableau in a page, ./eme121-dop853-tableau.js beside this file in Node).
 //   eme121.formatG(x, precision): Python's format(x, ".<precision>g") (the messages' numbers).
 //
-// Not checked here (Python's Model.param_check, a function of the model module in Python with no
-// counterpart in the JavaScript module's table): the models' cross-parameter checks.
+// The parameter rules (Model.param_rules: an inequality among the parameters, such as lab 3's
+// L > R) are checked as Python checks them, on their margins printed with the model.
 (function (root, factory) {
   const lib = factory(root);
   if (typeof module === "object" && module.exports) module.exports = lib;
@@ -289,6 +289,25 @@
 
   // --- validation: driver.request, Model.split / validate / y0, driver._check_start -----------
 
+  // Model._check_rules: every parameter rule (an inequality among the parameters, its margin
+  // printed with the model) on the checked values, in Python's words
+  function checkRules(model, params) {
+    const rules = model.paramRules || [];
+    if (!rules.length) return;
+    const out = new Float64Array(rules.length);
+    model.paramRulesMargins(0, null, paramVector(model, params), out);
+    rules.forEach(function (rule, i) {
+      const m = out[i];
+      if (rule.strict ? m > 0 : m >= 0) return;  // NaN breaks it too
+      const used = model.params.filter(function (r) {
+        return new RegExp("\\b" + r.name.replace(/[.*+?^${}()|[\]\\]/g, "\\$&") + "\\b").test(rule.holds);
+      });
+      const got = used.map(function (r) { return r.name + " = " + formatG(params[r.name]); }).join(", ");
+      throw new ValueProblem(model.id + ": the parameters must satisfy " + rule.holds + " (" +
+                             rule.why + "); got " + got);
+    });
+  }
+
   function request(model, info, values, tEnd, options) {
     values = values || {};
     if (typeof values !== "object") {
@@ -316,6 +335,7 @@
         ? givenParams[row.name] : row.default;
       params[row.name] = checkValue(row, value);
     }
+    checkRules(model, params);
     // driver.request
     if (typeof tEnd !== "number") {
       throw new ValueProblem("tEnd must be a number in (0, inf) s, got " + repr(tEnd));
