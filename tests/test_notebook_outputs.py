@@ -11,8 +11,9 @@ from pathlib import Path
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
 # a number in scientific notation of magnitude 1e-9 or less, unless it is a stated bound
-# ("below 1e-12", "< 1e-9"), or a zero written with a sign and only zeros ("-0.0000")
-_RESIDUE = re.compile(r"(?<!below )(?<!< )(?<![\w.])\d(?:\.\d+)?e-(?:0?9|[1-9]\d)\b")
+# ("below 1e-12", "< 1e-9") or a stated relative tolerance (a parameter rule's "(1 + 1e-12)"),
+# or a zero written with a sign and only zeros ("-0.0000")
+_RESIDUE = re.compile(r"(?<!below )(?<!< )(?<!1 \+ )(?<![\w.])\d(?:\.\d+)?e-(?:0?9|[1-9]\d)\b")
 _NEGATIVE_ZERO = re.compile(r"(?<![\w.])-0\.0+(?![\d.])")
 
 
@@ -45,3 +46,4 @@ def test_the_residue_check_can_fail():
     assert residues("stopped; N = -4.4e-15 N at 282 deg") == ["4.4e-15"]
     assert residues("largest difference 2.8e-14, s = -0.0000 +5.0167i") == ["2.8e-14", "-0.0000"]
     assert residues("below 1e-12: True; < 1e-9; stretch 5.7e-07 of l0; -0.0975; x-0.00") == []
+    assert residues("I_3 <= (I_1 + I_2)*(1 + 1e-12); x = 2 + 1e-12") == ["1e-12"]
