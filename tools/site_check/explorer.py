@@ -81,8 +81,7 @@ def agreement(driver, model_ids) -> tuple[list[dict], list[str]]:
     rows, faults = [], []
     for mid in model_ids:
         model = registry.get(mid)
-        for k, values in enumerate(ag.parameter_sets(model)):
-            py = ag.python_run(model, values)
+        for k, (values, py) in enumerate(ag.reference_runs(model)):
             js = driver.execute_script(snippet("liveRun"), mid, values, ag.T_END, ag.N_TIMES)
             if js.get("error"):
                 faults.append(f"agreement {mid}: {js['error']}")

@@ -26,6 +26,7 @@ it needs no sympy, and ends with ``COMPLETE = True`` (a file cut short lacks it)
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from importlib import resources
 
 from ..lazymodule import sympy as sp
@@ -60,7 +61,9 @@ def _printer(vectorized: bool):
     return cls({"fully_qualified_modules": True})
 
 
+@lru_cache(maxsize=1)
 def _js_printer():
+    # one printer for every function (its doprint keeps no state between calls)
     from sympy.printing.jscode import JavascriptCodePrinter
 
     class Printer(JavascriptCodePrinter):
@@ -181,7 +184,7 @@ def _js_function(name, replacements, reduced, unpack, *, single=False) -> str:
     Python text; a ``single`` value is returned instead of written."""
     printer = _js_printer()
     lines = [f"function {name}(t, y, p, out) {{"]
-    lines += [f"  const {line.replace(' = ', ' = ', 1)};" for line in unpack]
+    lines += [f"  const {line};" for line in unpack]
     lines += [f"  const {sym} = {printer.doprint(value)};" for sym, value in replacements]
     values = [printer.doprint(v) for v in reduced]
     if single:

@@ -61,22 +61,27 @@ def python_run(model, values: dict, t_end: float = T_END, n_points: int = N_TIME
                     engine="compiled", on_limit="stop", n_points=n_points)
 
 
-def parameter_sets(model, n_random: int = N_RANDOM, t_end: float = T_END) -> list[dict]:
-    """The defaults ({}) and ``n_random`` random sets that Python runs (see the module docstring)."""
+def reference_runs(model, n_random: int = N_RANDOM, t_end: float = T_END) -> list[tuple]:
+    """(values, Python's run) for the defaults ({}) and ``n_random`` random sets that Python
+    runs (see the module docstring): each set is run once, the run kept as the reference."""
     rng = _rng(model.id)
-    sets: list[dict] = [{}]
+    out = [({}, python_run(model, {}, t_end))]
     tries = 0
-    while len(sets) < 1 + n_random:
+    while len(out) < 1 + n_random:
         tries += 1
         if tries > 50 * (1 + n_random):
             raise RuntimeError(f"{model.id}: no runnable random parameter set in {tries} draws")
         values = _draw(model, rng)
         try:
-            python_run(model, values, t_end)
+            out.append((values, python_run(model, values, t_end)))
         except (ParameterError, SimulationError):
             continue
-        sets.append(values)
-    return sets
+    return out
+
+
+def parameter_sets(model, n_random: int = N_RANDOM, t_end: float = T_END) -> list[dict]:
+    """The values of :func:`reference_runs`."""
+    return [values for values, _ in reference_runs(model, n_random, t_end)]
 
 
 def compare(model, py, js: dict) -> dict:
